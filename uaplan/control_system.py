@@ -1,0 +1,137 @@
+"""The control system (5) obtained by partial feedback linearization (3)-(4).
+
+With u the active joints' accelerations, the passive joints follow
+
+    ddq_b = -M_bb^{-1} (M_ba u + N_b - F_b),    F_b = -eps_b dq_b,          (4)
+
+so that x' = f(x) + G(x) u with x = (q_a, dq_a, q_b, dq_b).  M and N come from Pinocchio's CRBA
+and RNEA; the Jacobians A = d(f + G u)/dx and B = G come from ``computeRNEADerivatives`` and the
+implicit-function rule applied to the passive rows of the dynamics,
+
+    R(q, v, ddq) = rnea_b(q, v, ddq) + eps_b dq_b = 0,
+    d ddq_b = -M_bb^{-1} (dR/dq dq + dR/dv dv + M_ba du).
+
+Pinocchio's ``rnea``/``aba`` ignore ``model.damping``; friction is added here explicitly.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+import pinocchio as pin
+
+from .robot import Robot
+
+
+class ControlSystem:
+    """x' = f(x) + G(x) u of a :class:`~uaplan.robot.Robot`, with its Jacobians.
+
+    Args:
+        robot: The robot (model, passive joints, friction, gravity).
+    """
+
+    def __init__(self, robot: Robot):
+        self.robot = robot
+        self.state_dim = robot.state_dim
+        self.control_dim = robot.m
+        self._model = robot.model
+        self._data = robot.data
+        self._acc = np.zeros(robot.nv)
+        self._ab = np.ix_(robot.idx_b, robot.idx_a)
+        self._bb = np.ix_(robot.idx_b, robot.idx_b)
+        # A and B are filled in place: the constant rows (dq_a, dq_b -> positions) once here.
+        n = self.state_dim
+        r = robot
+        self._A = np.zeros((n, n))
+        self._A[r.x_qa, r.x_va] = np.eye(r.m)
+        self._A[r.x_qb, r.x_vb] = np.eye(r.n_passive)
+        self._B = np.zeros((n, r.m))
+        self._B[r.x_va, :] = np.eye(r.m)
+        self._eps_b = np.diag(r.damping_b)
+
+    # ----------------------------------------------------------------------------------------
+    def _passive_acceleration(self, q: np.ndarray, v: np.ndarray, u: np.ndarray):
+        """ddq_b from (4), with M_bb^{-1} and M itself."""
+        r = self.robot
+        acc = self._acc
+        acc[r.idx_a] = u
+        acc[r.idx_b] = 0.0
+        M = pin.crba(self._model, self._data, q)
+        h = pin.rnea(self._model, self._data, q, v, acc)  # M[:, a] u + N
+        # M_bb is small (one row per passive joint): an explicit inverse is cheapest here.
+        M_bb_inv = np.linalg.inv(M[self._bb]) if r.n_passive > 1 else 1.0 / M[self._bb]
+        ddq_b = -M_bb_inv @ (h[r.idx_b] + r.damping_b * v[r.idx_b])
+        return ddq_b, M_bb_inv, M
+
+    def dynamics(self, x: np.ndarray, u: np.ndarray) -> np.ndarray:
+        """x' = f(x) + G(x) u (5)."""
+        r = self.robot
+        theta, v = r.split(x)
+        ddq_b, _, _ = self._passive_acceleration(r.configuration(theta), v, np.asarray(u, float))
+        dx = np.empty(self.state_dim)
+        dx[r.x_qa] = x[r.x_va]
+        dx[r.x_va] = u
+        dx[r.x_qb] = x[r.x_vb]
+        dx[r.x_vb] = ddq_b
+        return dx
+
+    def drift(self, x: np.ndarray) -> np.ndarray:
+        """f(x) of (5)."""
+        return self.dynamics(x, np.zeros(self.control_dim))
+
+    def input_matrix(self, x: np.ndarray) -> np.ndarray:
+        """G(x) of (5): [0; I; 0; -M_bb^{-1} M_ba]."""
+        r = self.robot
+        theta, _ = r.split(x)
+        M = pin.crba(self._model, self._data, r.configuration(theta))
+        G = np.zeros((self.state_dim, r.m))
+        G[r.x_va] = np.eye(r.m)
+        G[r.x_vb] = -np.linalg.solve(M[self._bb], M[self._ab])
+        return G
+
+    def dynamics_and_jacobians(self, x: np.ndarray, u: np.ndarray):
+        """x' together with A = d(f + G u)/dx and B = G (Eq. (8)).
+
+        Returns:
+            ``(dx, A, B)``; A and B are buffers reused by the next call.
+        """
+        r = self.robot
+        theta, v = r.split(x)
+        q = r.configuration(theta)
+        ddq_b, M_bb_inv, M = self._passive_acceleration(q, v, u)
+        acc = self._acc
+        acc[r.idx_b] = ddq_b
+        dtau_dq, dtau_dv, _ = pin.computeRNEADerivatives(self._model, self._data, q, v, acc)
+        dR_dq = dtau_dq[r.idx_b]
+        dR_dv = dtau_dv[r.idx_b]
+        dR_dv[:, r.idx_b] += self._eps_b
+        # One solve for all three right-hand sides: columns q (nv), v (nv), u (m).
+        rhs = np.hstack((dR_dq, dR_dv, M[self._ab]))
+        sol = -M_bb_inv @ rhs
+        nv = r.nv
+        A, B = self._A, self._B
+        A[r.x_vb, r.pos_in_x] = sol[:, :nv]
+        A[r.x_vb, r.vel_in_x] = sol[:, nv:2 * nv]
+        B[r.x_vb] = sol[:, 2 * nv:]
+        dx = np.empty(self.state_dim)
+        dx[r.x_qa] = x[r.x_va]
+        dx[r.x_va] = u
+        dx[r.x_qb] = x[r.x_vb]
+        dx[r.x_vb] = ddq_b
+        return dx, A, B
+
+    def torque(self, x: np.ndarray, u: np.ndarray) -> np.ndarray:
+        """Actuator torques tau of the feedback law (3) that realise u at state x.
+
+        Active-joint friction F_a = -eps_a dq_a is compensated here, so it changes the torque and
+        not the planned motion.
+        """
+        r = self.robot
+        theta, v = r.split(x)
+        q = r.configuration(theta)
+        u = np.asarray(u, float)
+        ddq_b, _, _ = self._passive_acceleration(q, v, u)
+        acc = self._acc
+        acc[r.idx_a] = u
+        acc[r.idx_b] = ddq_b
+        tau = pin.rnea(self._model, self._data, q, v, acc)
+        return tau[r.idx_a] + r.damping_a * v[r.idx_a]

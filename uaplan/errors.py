@@ -1,0 +1,41 @@
+"""Exceptions raised by uaplan.
+
+Every error a user can cause derives from :class:`UaplanError`, so a script (or the command
+line) can catch one type.  Non-convergence is *not* an exception: the planner returns it as a
+:class:`~uaplan.result.PlanResult` with ``success=False`` and a message.
+"""
+
+from __future__ import annotations
+
+from typing import Any
+
+
+class UaplanError(Exception):
+    """Base class of every error raised by uaplan."""
+
+
+class ModelError(UaplanError):
+    """The robot model cannot be used for planning (bad URDF, joint, passive mask, inertia)."""
+
+
+class TaskError(UaplanError):
+    """A task file (or a task built in code) holds an invalid value.
+
+    Attributes:
+        path: The task file, or ``None`` for a task built in code.
+        key: The key path of the offending entry, e.g. ``bounds[1].quantity``.
+        value: The offending value.
+        reason: What is wrong and what would be valid.
+    """
+
+    def __init__(self, key: str, value: Any, reason: str, path: str | None = None):
+        self.path = path
+        self.key = key
+        self.value = value
+        self.reason = reason
+        where = f"{path}: " if path else ""
+        super().__init__(f"{where}{key} = {value!r}: {reason}")
+
+    def in_file(self, path: str) -> "TaskError":
+        """The same error, located in the task file ``path``."""
+        return TaskError(self.key, self.value, self.reason, path=path)

@@ -1,0 +1,284 @@
+"""The robot: a Pinocchio model split into active and passive joints.
+
+A URDF (a file path, or ``example-robot-data:NAME``) is loaded into Pinocchio.  Every joint must
+have one degree of freedom: revolute, prismatic, or continuous (Pinocchio stores a continuous
+joint as (cos, sin), nq = 2; the planning state uses its unwrapped angle).  The joints named
+``passive`` have no actuator; the others are active.
+
+The planning state is ``x = (q_a, dq_a, q_b, dq_b)`` (Sec. 2.1): active positions, active
+velocities, passive positions, passive velocities, each group in model order.
+"""
+
+from __future__ import annotations
+
+import os
+from dataclasses import dataclass
+from typing import Mapping, Sequence
+
+import numpy as np
+import numpy.typing as npt
+import pinocchio as pin
+
+from .errors import ModelError
+
+EXAMPLE_ROBOT_DATA_PREFIX = "example-robot-data:"
+
+
+@dataclass(frozen=True)
+class Joint:
+    """One planning joint.
+
+    Attributes:
+        name: Joint name in the URDF.
+        kind: ``"revolute"``, ``"prismatic"`` or ``"continuous"``.
+        idx_q: Index of its first coordinate in Pinocchio's q.
+        idx_v: Index of its velocity in Pinocchio's v (and of its row in M, N).
+        passive: True when the joint has no actuator.
+    """
+
+    name: str
+    kind: str
+    idx_q: int
+    idx_v: int
+    passive: bool
+
+
+def _joint_kind(joint_model: "pin.JointModel") -> str | None:
+    name = joint_model.shortname()
+    if joint_model.nv != 1:
+        return None
+    if joint_model.nq == 2 and ("RUB" in name or "RevoluteUnbounded" in name):
+        return "continuous"
+    if joint_model.nq == 1 and (name.startswith("JointModelR") or "Revolute" in name):
+        return "revolute"
+    if joint_model.nq == 1 and (name.startswith("JointModelP") or "Prismatic" in name):
+        return "prismatic"
+    return None
+
+
+def resolve_urdf(urdf: str) -> str:
+    """The path of a URDF given as a file path or as ``example-robot-data:NAME``."""
+    if urdf.startswith(EXAMPLE_ROBOT_DATA_PREFIX):
+        name = urdf[len(EXAMPLE_ROBOT_DATA_PREFIX):]
+        try:
+            import example_robot_data
+        except ImportError as e:  # pragma: no cover - it is a dependency
+            raise ModelError(
+                f"{urdf!r} needs the 'example_robot_data' loader: "
+                "pip install example-robot-data-loaders"
+            ) from e
+        try:
+            loader = example_robot_data.robots_loader.ROBOTS[name]
+        except KeyError:
+            known = ", ".join(sorted(example_robot_data.robots_loader.ROBOTS))
+            raise ModelError(
+                f"example-robot-data has no robot {name!r} (robots: {known})"
+            ) from None
+        try:
+            return loader().df_path
+        except Exception as e:
+            raise ModelError(f"example-robot-data could not load {name!r}: {e}") from e
+    if not os.path.isfile(urdf):
+        raise ModelError(f"URDF file {urdf!r} does not exist")
+    return urdf
+
+
+class Robot:
+    """A Pinocchio model with passive joints, viscous friction and gravity.
+
+    Args:
+        model: A Pinocchio model whose joints all have one degree of freedom.
+        passive: Names of the joints without actuators (at least one, not all).
+        friction: Viscous coefficients per joint name [N s/m or N m s/rad]; joints not named keep
+            ``model.damping`` (the URDF's ``<dynamics damping>``).
+        gravity: Gravity vector [m/s^2]; ``None`` keeps the model's.
+        source: Where the model came from (for messages).
+    """
+
+    def __init__(
+        self,
+        model: "pin.Model",
+        passive: Sequence[str],
+        friction: Mapping[str, float] | None = None,
+        gravity: npt.ArrayLike | None = None,
+        source: str = "<model>",
+    ):
+        self.model = model.copy()
+        self.source = source
+        names = [self.model.names[j] for j in range(1, self.model.njoints)]
+        if len(names) < 2:
+            raise ModelError(f"{source}: a robot needs at least two joints, found {names}")
+        passive = list(passive)
+        unknown = [p for p in passive if p not in names]
+        if unknown:
+            raise ModelError(
+                f"{source}: passive joint(s) {unknown} not in the model (joints: {', '.join(names)})"
+            )
+        if not passive:
+            raise ModelError(f"{source}: the passive list names no joint (joints: {', '.join(names)})")
+        if len(set(passive)) == len(names):
+            raise ModelError(
+                f"{source}: the passive list names every joint ({', '.join(names)}); "
+                "at least one must be actuated"
+            )
+        joints = []
+        for j in range(1, self.model.njoints):
+            jm = self.model.joints[j]
+            kind = _joint_kind(jm)
+            if kind is None:
+                raise ModelError(
+                    f"{source}: joint {names[j - 1]!r} is a {jm.shortname()} "
+                    "(nq={jm.nq}, nv={jm.nv}); only revolute, prismatic and continuous joints are supported"
+                )
+            joints.append(Joint(names[j - 1], kind, jm.idx_q, jm.idx_v, names[j - 1] in passive))
+        self.joints: tuple[Joint, ...] = tuple(joints)
+
+        if friction:
+            for name, value in friction.items():
+                if name not in names:
+                    raise ModelError(
+                        f"{source}: friction names joint {name!r}, not in the model (joints: {', '.join(names)})"
+                    )
+                value = float(value)
+                if not np.isfinite(value) or value < 0:
+                    raise ModelError(f"{source}: friction of {name!r} must be >= 0, got {value}")
+                self.model.damping[self.joint(name).idx_v] = value
+        if gravity is not None:
+            g = np.asarray(gravity, dtype=float)
+            if g.shape != (3,) or not np.all(np.isfinite(g)):
+                raise ModelError(f"{source}: gravity must be three finite numbers, got {gravity!r}")
+            self.model.gravity.linear = g
+        self.data = self.model.createData()
+
+        self.active_joints = tuple(j for j in self.joints if not j.passive)
+        self.passive_joints = tuple(j for j in self.joints if j.passive)
+        self.nv = self.model.nv
+        self.m = len(self.active_joints)
+        self.n_passive = len(self.passive_joints)
+        self.state_dim = 2 * self.nv
+        # Velocity indices (rows of M and N) of the two groups, in model order.
+        self.idx_a = np.array([j.idx_v for j in self.active_joints], dtype=int)
+        self.idx_b = np.array([j.idx_v for j in self.passive_joints], dtype=int)
+        # State slices: x = (q_a, dq_a, q_b, dq_b).
+        m, nb = self.m, self.n_passive
+        self.x_qa = slice(0, m)
+        self.x_va = slice(m, 2 * m)
+        self.x_qb = slice(2 * m, 2 * m + nb)
+        self.x_vb = slice(2 * m + nb, 2 * m + 2 * nb)
+        # For each planning coordinate (in v order): its position index in x.
+        self.pos_in_x = np.empty(self.nv, dtype=int)
+        self.pos_in_x[self.idx_a] = np.arange(m)
+        self.pos_in_x[self.idx_b] = 2 * m + np.arange(nb)
+        self.vel_in_x = self.pos_in_x + np.where(np.isin(np.arange(self.nv), self.idx_a), m, nb)
+        linear = [j for j in self.joints if j.kind != "continuous"]
+        circular = [j for j in self.joints if j.kind == "continuous"]
+        self._lin_q = np.array([j.idx_q for j in linear], dtype=int)
+        self._lin_v = np.array([j.idx_v for j in linear], dtype=int)
+        self._circ_q = np.array([j.idx_q for j in circular], dtype=int)
+        self._circ_v = np.array([j.idx_v for j in circular], dtype=int)
+        self._q = pin.neutral(self.model)
+        self.damping = np.array(self.model.damping, dtype=float)
+        self.damping.setflags(write=False)
+        self.damping_b = self.damping[self.idx_b].copy()
+        self.damping_a = self.damping[self.idx_a].copy()
+
+    # ----------------------------------------------------------------------------------------
+    @classmethod
+    def from_urdf(
+        cls,
+        urdf: str,
+        passive: Sequence[str],
+        friction: Mapping[str, float] | None = None,
+        gravity: npt.ArrayLike | None = None,
+    ) -> "Robot":
+        """Load a URDF file (or ``example-robot-data:NAME``) with its passive joints."""
+        path = resolve_urdf(urdf)
+        try:
+            model = pin.buildModelFromUrdf(path)
+        except Exception as e:
+            raise ModelError(f"URDF {urdf!r} could not be parsed by Pinocchio: {e}") from e
+        return cls(model, passive, friction=friction, gravity=gravity, source=urdf)
+
+    def joint(self, name: str) -> Joint:
+        """The joint called ``name``."""
+        for j in self.joints:
+            if j.name == name:
+                return j
+        raise ModelError(
+            f"{self.source}: joint {name!r} not in the model "
+            f"(joints: {', '.join(j.name for j in self.joints)})"
+        )
+
+    @property
+    def joint_names(self) -> list[str]:
+        return [j.name for j in self.joints]
+
+    @property
+    def gravity(self) -> np.ndarray:
+        return np.array(self.model.gravity.linear)
+
+    @property
+    def state_labels(self) -> list[str]:
+        """Names of the state components in the order of x."""
+        a, b = self.active_joints, self.passive_joints
+        return (
+            [f"{j.name}.position" for j in a]
+            + [f"{j.name}.velocity" for j in a]
+            + [f"{j.name}.position" for j in b]
+            + [f"{j.name}.velocity" for j in b]
+        )
+
+    def state_index(self, joint: str, quantity: str) -> int:
+        """Index in x of a joint's ``position`` or ``velocity``."""
+        j = self.joint(joint)
+        if quantity == "position":
+            return int(self.pos_in_x[j.idx_v])
+        if quantity == "velocity":
+            return int(self.vel_in_x[j.idx_v])
+        raise ModelError(f"quantity must be 'position' or 'velocity', got {quantity!r}")
+
+    # ----------------------------------------------------------------------------------------
+    def split(self, x: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """Planning coordinates and velocities (both in v order) of a state x."""
+        return x[self.pos_in_x], x[self.vel_in_x]
+
+    def configuration(self, theta: np.ndarray) -> np.ndarray:
+        """Pinocchio's q for planning coordinates theta (angles of continuous joints unwrapped).
+
+        The returned array is reused by the next call: copy it to keep it.
+        """
+        q = self._q
+        q[self._lin_q] = theta[self._lin_v]
+        if self._circ_q.size:
+            angle = theta[self._circ_v]
+            q[self._circ_q] = np.cos(angle)
+            q[self._circ_q + 1] = np.sin(angle)
+        return q
+
+    def state(self, positions: Mapping[str, float], velocities: Mapping[str, float]) -> np.ndarray:
+        """A state x from per-joint positions and velocities (missing joints are zero)."""
+        x = np.zeros(self.state_dim)
+        for name, value in positions.items():
+            x[self.state_index(name, "position")] = value
+        for name, value in velocities.items():
+            x[self.state_index(name, "velocity")] = value
+        return x
+
+    def check_inertia(self, x: np.ndarray) -> None:
+        """Refuse a robot whose passive-joint inertia M_bb is singular at state x."""
+        theta, _ = self.split(np.asarray(x, dtype=float))
+        M = pin.crba(self.model, self.data, self.configuration(theta))
+        Mbb = M[np.ix_(self.idx_b, self.idx_b)]
+        eig = np.linalg.eigvalsh(0.5 * (Mbb + Mbb.T))
+        scale = max(np.abs(np.diag(M)).max(), 1e-300)
+        if eig.min() <= 1e-10 * scale:
+            names = ", ".join(j.name for j in self.passive_joints)
+            raise ModelError(
+                f"{self.source}: the inertia M_bb of the passive joints ({names}) is singular "
+                f"(smallest eigenvalue {eig.min():.3g}); a passive joint needs a massive link after it"
+            )
+
+    def __repr__(self) -> str:
+        a = ", ".join(j.name for j in self.active_joints)
+        b = ", ".join(j.name for j in self.passive_joints)
+        return f"Robot({self.source!r}, active=[{a}], passive=[{b}])"
