@@ -1,0 +1,165 @@
+"""The constrained motion planning problem of Sec. 3: start, goal, horizon, basis, bounds.
+
+A :class:`Problem` is built once and inspected before solving: it owns the robot, the control
+system (5), the bounds (6) and the solver settings, and builds the end-point map of (11).
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field, replace
+from typing import Sequence
+
+import numpy as np
+import numpy.typing as npt
+
+from .basis import ControlBasis
+from .constraints import Bound, Penalty
+from .control_system import ControlSystem
+from .end_point_map import EndPointMap
+from .errors import TaskError
+from .robot import Robot
+
+
+@dataclass(frozen=True)
+class SolverSettings:
+    """Settings of the imbalanced Jacobian iteration (19) and its safeguards.
+
+    Attributes:
+        gamma: Base step gamma of (19); the first step, and the one the step control returns to.
+        tolerance: Convergence threshold on the norm of the extended error (12).
+        max_iterations: Jacobian iterations before giving up.
+        steps: RK4 steps on [0, T].
+        beta: Sharpness of the smooth plus function p(x, beta) (10).
+        regularization: Weight rho of the regularization row, rho * integral of x^T x (11).
+        max_step: Largest step factor the step control may grow to (1 = full Gauss-Newton step).
+        penalty_target: The penalty row asks only for the penalty above
+            ``penalty_target * tolerance`` (the smooth plus function never vanishes).
+    """
+
+    gamma: float = 0.5
+    tolerance: float = 1e-6
+    max_iterations: int = 1000
+    steps: int = 1000
+    beta: float = 100.0
+    regularization: float = 1e-6
+    max_step: float = 1.0
+    penalty_target: float = 0.5
+
+    def __post_init__(self):
+        def positive(name, integer=False):
+            value = getattr(self, name)
+            if integer:
+                ok = isinstance(value, (int, np.integer)) and not isinstance(value, bool) and value > 0
+                what = "a positive integer"
+            else:
+                ok = (
+                    isinstance(value, (int, float, np.floating, np.integer))
+                    and not isinstance(value, bool)
+                    and math.isfinite(value)
+                    and value > 0
+                )
+                what = "a positive number"
+            if not ok:
+                raise TaskError(f"solver.{name}", value, f"must be {what}")
+
+        for name in ("gamma", "tolerance", "beta", "regularization", "max_step", "penalty_target"):
+            positive(name)
+        for name in ("max_iterations", "steps"):
+            positive(name, integer=True)
+        if self.gamma > self.max_step:
+            raise TaskError("solver.gamma", self.gamma, f"must not exceed solver.max_step = {self.max_step}")
+        if self.penalty_target >= 1:
+            raise TaskError("solver.penalty_target", self.penalty_target, "must be in (0, 1)")
+
+    def replace(self, **changes) -> "SolverSettings":
+        """A copy with some settings changed."""
+        return replace(self, **changes)
+
+
+@dataclass
+class Problem:
+    """Drive ``robot`` from ``start`` to ``goal`` in time ``horizon`` inside ``bounds``.
+
+    Args:
+        robot: The robot with its passive joints.
+        start: Initial state x0 = (q_a, dq_a, q_b, dq_b) (2n,).
+        goal: Desired state x_d (2n,).
+        basis: Control basis P(t); its horizon is the time horizon T [s].
+        bounds: State bounds (6).
+        initial: Initial parameters lambda0 (s,); default: 1 for each control's first
+            coefficient, 0 elsewhere (the paper's lambda0).
+        settings: Solver settings.
+    """
+
+    robot: Robot
+    start: npt.ArrayLike
+    goal: npt.ArrayLike
+    basis: ControlBasis
+    bounds: Sequence[Bound] = ()
+    initial: npt.ArrayLike | None = None
+    settings: SolverSettings = field(default_factory=SolverSettings)
+
+    def __post_init__(self):
+        n = self.robot.state_dim
+        self.start = self._state("start", self.start, n)
+        self.goal = self._state("goal", self.goal, n)
+        self.bounds = tuple(self.bounds)
+        for i, b in enumerate(self.bounds):
+            if not 0 <= b.index < n:
+                raise TaskError(f"bounds[{i}]", b, f"state index must be in [0, {n})")
+            for which, x in (("start", self.start), ("goal", self.goal)):
+                if not b.lower < x[b.index] < b.upper:
+                    raise TaskError(
+                        f"bounds[{i}]",
+                        {"state": b.label or b.index, "lower": b.lower, "upper": b.upper},
+                        f"the {which} value {b.label or b.index} = {x[b.index]:g} is not strictly inside the bound",
+                    )
+        s = self.basis.parameter_size(self.robot.m)
+        if self.initial is None:
+            lam = np.zeros(s)
+            lam[:: self.basis.n_functions] = 1.0
+        else:
+            lam = np.asarray(self.initial, dtype=float).ravel()
+            if lam.shape != (s,):
+                raise TaskError(
+                    "control.initial",
+                    list(np.asarray(self.initial).ravel()),
+                    f"must have {s} entries ({self.basis.n_functions} per active joint x {self.robot.m} "
+                    f"active joint(s)), got {lam.size}",
+                )
+            if not np.all(np.isfinite(lam)):
+                raise TaskError("control.initial", list(lam), "must be finite numbers")
+        lam.setflags(write=False)
+        self.initial = lam
+        self.system = ControlSystem(self.robot)
+        self.penalty = Penalty(self.bounds, self.settings.beta, n)
+        self.robot.check_inertia(self.start)
+
+    @staticmethod
+    def _state(name: str, value, n: int) -> np.ndarray:
+        x = np.array(value, dtype=float).ravel()
+        if x.shape != (n,) or not np.all(np.isfinite(x)):
+            raise TaskError(name, value, f"must be {n} finite numbers (the state (q_a, dq_a, q_b, dq_b))")
+        x.setflags(write=False)
+        return x
+
+    @property
+    def horizon(self) -> float:
+        """Time horizon T [s]."""
+        return self.basis.horizon
+
+    @property
+    def parameter_size(self) -> int:
+        """Length s of lambda."""
+        return self.basis.parameter_size(self.robot.m)
+
+    def end_point_map(self, steps: int | None = None) -> EndPointMap:
+        """The end-point map (7) of the regularized system (11) on ``steps`` RK4 steps."""
+        return EndPointMap(
+            self.system, self.basis, self.start, steps or self.settings.steps, self.penalty
+        )
+
+    def with_settings(self, **changes) -> "Problem":
+        """The same problem with some solver settings changed."""
+        return replace(self, settings=self.settings.replace(**changes), initial=self.initial)

@@ -1,0 +1,131 @@
+"""The outcome of planning: parameters, motion, controls, torques, history and verification."""
+
+from __future__ import annotations
+
+import enum
+from dataclasses import dataclass
+
+import numpy as np
+
+from .end_point_map import Trajectory
+from .verification import Verification
+
+
+class Status(enum.Enum):
+    """How a planning run ended."""
+
+    CONVERGED = "converged"
+    MAX_ITERATIONS = "max_iterations"
+    STALLED = "stalled"
+    DIVERGED = "diverged"
+    UNVERIFIED = "unverified"
+
+
+#: What each status means, in words.
+MESSAGES = {
+    Status.CONVERGED: "converged: the goal is reached and every bound holds in the dense re-simulation",
+    Status.MAX_ITERATIONS: "not converged: the iteration limit was reached before the error fell below the tolerance",
+    Status.STALLED: "stalled: no step along the Jacobian direction reduces the error "
+    "(bounds too tight for the horizon and basis, or a singular configuration)",
+    Status.DIVERGED: "diverged: the simulated motion is not finite (the initial controls are too large?)",
+    Status.UNVERIFIED: "converged on the RK4 grid, but the dense re-simulation misses the goal or a bound: "
+    "raise solver.steps",
+}
+
+
+@dataclass(frozen=True)
+class PlanResult:
+    """Result of :func:`uaplan.plan`.
+
+    Attributes:
+        status: How the run ended.
+        message: The status in words.
+        lam: Control parameters lambda (s,).
+        t: Time grid (K,) [s].
+        x: States on the grid (K, 2n), order (q_a, dq_a, q_b, dq_b).
+        u: Controls (active joint accelerations) on the grid (K, m).
+        tau: Actuator torques of the feedback law (3) on the grid (K, m).
+        error_norms: ||e|| per iteration, the first for lambda0.
+        step_sizes: Step factor taken per iteration (0 for lambda0).
+        penalty: Integrated bound penalty x_pen(T) of the planner's trajectory.
+        elapsed: Wall time of the iteration [s].
+        verification: The dense re-simulation.
+        state_labels: Names of the components of x.
+    """
+
+    status: Status
+    message: str
+    lam: np.ndarray
+    t: np.ndarray
+    x: np.ndarray
+    u: np.ndarray
+    tau: np.ndarray
+    error_norms: np.ndarray
+    step_sizes: np.ndarray
+    penalty: float
+    elapsed: float
+    verification: Verification
+    state_labels: tuple[str, ...]
+
+    @property
+    def success(self) -> bool:
+        """True when the run converged and the dense re-simulation confirms it."""
+        return self.status is Status.CONVERGED
+
+    @property
+    def iterations(self) -> int:
+        """Jacobian iterations taken (not counting lambda0)."""
+        return max(len(self.error_norms) - 1, 0)
+
+    @classmethod
+    def build(cls, problem, lam, trajectory: Trajectory, status, error_norms, step_sizes, elapsed, verification):
+        """Assemble a result; a converged run that the re-simulation contradicts is UNVERIFIED."""
+        if status is Status.CONVERGED and not (
+            verification.success
+            and verification.bounds_held
+            and verification.terminal_error <= problem.settings.tolerance
+        ):
+            status = Status.UNVERIFIED
+        tau = np.array([problem.system.torque(x, u) for x, u in zip(trajectory.x, trajectory.u)]) \
+            if trajectory.finite else np.full_like(trajectory.u, np.nan)
+        arrays = dict(lam=np.array(lam), t=trajectory.t, x=trajectory.x, u=trajectory.u, tau=tau,
+                      error_norms=np.asarray(error_norms), step_sizes=np.asarray(step_sizes))
+        for a in arrays.values():
+            a.setflags(write=False)
+        return cls(status=status, message=MESSAGES[status], penalty=float(trajectory.penalty),
+                   elapsed=float(elapsed), verification=verification,
+                   state_labels=tuple(problem.robot.state_labels), **arrays)
+
+    def summary(self) -> str:
+        """A few lines for a terminal: status, iterations, errors, bounds, time."""
+        v = self.verification
+        lines = [
+            f"status: {self.message}",
+            f"iterations: {self.iterations}, time: {self.elapsed:.2f} s",
+            f"error norm (planner): {self.error_norms[-1]:.3e}" if self.error_norms.size else "error norm: n/a",
+            f"terminal error (dense re-simulation): {v.terminal_error:.3e}",
+        ]
+        for b in v.bounds:
+            state = "held" if b.held else f"VIOLATED by {b.violation:.3g}"
+            lines.append(
+                f"bound {b.label}: [{b.lower:g}, {b.upper:g}], reached [{b.minimum:.4f}, {b.maximum:.4f}], "
+                f"margin {b.margin:.4f} ({state})"
+            )
+        return "\n".join(lines)
+
+    def save(self, path) -> None:
+        """Write the result as a ``.npz`` archive (see the README for its keys)."""
+        v = self.verification
+        np.savez(
+            path,
+            t=self.t, x=self.x, u=self.u, tau=self.tau, **{"lambda": self.lam},
+            error_norms=self.error_norms, step_sizes=self.step_sizes,
+            success=np.bool_(self.success), status=np.str_(self.status.value), message=np.str_(self.message),
+            iterations=np.int64(self.iterations), elapsed=np.float64(self.elapsed),
+            penalty=np.float64(self.penalty), state_labels=np.array(self.state_labels),
+            verified_terminal_error=np.float64(v.terminal_error),
+            bound_labels=np.array([b.label for b in v.bounds], dtype=str),
+            bound_limits=np.array([[b.lower, b.upper] for b in v.bounds], dtype=float).reshape(-1, 2),
+            bound_extremes=np.array([[b.minimum, b.maximum] for b in v.bounds], dtype=float).reshape(-1, 2),
+            bound_violations=np.array([b.violation for b in v.bounds], dtype=float),
+        )

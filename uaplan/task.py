@@ -1,0 +1,290 @@
+"""Task files: a YAML description of a planning problem, validated before any work starts.
+
+Every mistake raises :class:`~uaplan.errors.TaskError` naming the file, the key path and the
+value.  See the README for the format; numbers may be written as ``pi`` expressions (``-pi/2``,
+``3*pi/4``), and ``1e-6`` is read as a number even though YAML reads it as a string.
+"""
+
+from __future__ import annotations
+
+import ast
+import difflib
+import math
+import operator
+import os
+from dataclasses import dataclass
+from typing import Any, Mapping
+
+import numpy as np
+import pinocchio as pin
+
+from .basis import BASES, ControlBasis, FourierBasis
+from .constraints import Bound
+from .errors import ModelError, TaskError
+from .problem import Problem, SolverSettings
+from .robot import EXAMPLE_ROBOT_DATA_PREFIX, Robot, resolve_urdf
+
+TOP_KEYS = ("robot", "horizon", "start", "goal", "bounds", "control", "solver")
+ROBOT_KEYS = ("urdf", "passive", "friction", "gravity")
+BOUND_KEYS = ("joint", "quantity", "lower", "upper")
+CONTROL_KEYS = ("basis", "harmonics", "initial")
+SOLVER_KEYS = tuple(SolverSettings.__dataclass_fields__)
+INTEGER_SOLVER_KEYS = ("max_iterations", "steps")
+
+_OPERATORS = {
+    ast.Add: operator.add,
+    ast.Sub: operator.sub,
+    ast.Mult: operator.mul,
+    ast.Div: operator.truediv,
+    ast.Pow: operator.pow,
+    ast.USub: operator.neg,
+    ast.UAdd: operator.pos,
+}
+
+
+def _evaluate(node: ast.AST) -> float:
+    if isinstance(node, ast.Constant) and isinstance(node.value, (int, float)) and not isinstance(node.value, bool):
+        return float(node.value)
+    if isinstance(node, ast.Name) and node.id == "pi":
+        return math.pi
+    if isinstance(node, ast.BinOp) and type(node.op) in _OPERATORS:
+        return _OPERATORS[type(node.op)](_evaluate(node.left), _evaluate(node.right))
+    if isinstance(node, ast.UnaryOp) and type(node.op) in _OPERATORS:
+        return _OPERATORS[type(node.op)](_evaluate(node.operand))
+    raise ValueError("not a number or pi expression")
+
+
+def parse_number(value: Any, key: str) -> float:
+    """A finite float from a YAML number or a string such as ``-pi/2`` or ``1e-6``."""
+    if isinstance(value, bool):
+        raise TaskError(key, value, "must be a number, not a boolean")
+    if isinstance(value, (int, float)):
+        number = float(value)
+    elif isinstance(value, str):
+        try:
+            number = _evaluate(ast.parse(value.strip(), mode="eval").body)
+        except (SyntaxError, ValueError, ZeroDivisionError, OverflowError, TypeError):
+            raise TaskError(key, value, "must be a number or an expression in pi such as -pi/2") from None
+    else:
+        raise TaskError(key, value, "must be a number")
+    if not math.isfinite(number):
+        raise TaskError(key, value, "must be finite")
+    return number
+
+
+def _positive(value: Any, key: str, integer: bool = False) -> float | int:
+    if integer:
+        if isinstance(value, bool) or not isinstance(value, int):
+            if isinstance(value, float) and value.is_integer():
+                value = int(value)
+            else:
+                raise TaskError(key, value, "must be a positive integer")
+        if value <= 0:
+            raise TaskError(key, value, "must be a positive integer")
+        return int(value)
+    number = parse_number(value, key)
+    if number <= 0:
+        raise TaskError(key, value, "must be > 0")
+    return number
+
+
+def _mapping(value: Any, key: str, allowed: tuple[str, ...] | None = None) -> Mapping:
+    if not isinstance(value, Mapping):
+        raise TaskError(key, value, "must be a mapping (key: value)")
+    if allowed is not None:
+        for k in value:
+            if k not in allowed:
+                close = difflib.get_close_matches(str(k), allowed, n=1)
+                hint = f"; did you mean {close[0]!r}?" if close else ""
+                prefix = f"{key}." if key else ""
+                raise TaskError(f"{prefix}{k}", value[k], f"unknown key (valid: {', '.join(allowed)}){hint}")
+    return value
+
+
+def _required(mapping: Mapping, name: str, key: str) -> Any:
+    if name not in mapping:
+        raise TaskError(key, None, "is required")
+    return mapping[name]
+
+
+@dataclass(frozen=True)
+class Task:
+    """A loaded task: the problem plus where it came from.
+
+    Attributes:
+        problem: The planning problem.
+        path: The task file (``None`` when built from a mapping without a file).
+        urdf: The URDF as given (path resolved against the task file, or ``example-robot-data:NAME``).
+    """
+
+    problem: Problem
+    path: str | None
+    urdf: str
+
+
+def load_task(path: str | os.PathLike) -> Task:
+    """Read and validate a YAML task file."""
+    import yaml
+
+    path = os.fspath(path)
+    try:
+        with open(path, encoding="utf-8") as f:
+            data = yaml.safe_load(f)
+    except FileNotFoundError:
+        raise TaskError("<file>", path, "task file does not exist") from None
+    except yaml.YAMLError as e:
+        raise TaskError("<file>", path, f"is not valid YAML: {e}") from e
+    except (OSError, UnicodeDecodeError) as e:
+        raise TaskError("<file>", path, f"cannot be read: {e}") from e
+    try:
+        return task_from_mapping(data, base_dir=os.path.dirname(os.path.abspath(path)), path=path)
+    except TaskError as e:
+        raise e.in_file(path) from e.__cause__
+
+
+def task_from_mapping(data: Any, base_dir: str = ".", path: str | None = None) -> Task:
+    """Validate a task given as a mapping (the parsed YAML) and build its problem."""
+    data = _mapping(data, "", TOP_KEYS)
+
+    robot_spec = _mapping(_required(data, "robot", "robot"), "robot", ROBOT_KEYS)
+    urdf = _required(robot_spec, "urdf", "robot.urdf")
+    if not isinstance(urdf, str) or not urdf:
+        raise TaskError("robot.urdf", urdf, f"must be a file path or {EXAMPLE_ROBOT_DATA_PREFIX}NAME")
+    if not urdf.startswith(EXAMPLE_ROBOT_DATA_PREFIX) and not os.path.isabs(urdf):
+        urdf = os.path.normpath(os.path.join(base_dir, urdf))
+    passive = _required(robot_spec, "passive", "robot.passive")
+    if isinstance(passive, str):
+        passive = [passive]
+    if not isinstance(passive, list) or not all(isinstance(p, str) for p in passive):
+        raise TaskError("robot.passive", passive, "must be a list of joint names")
+    friction = None
+    if robot_spec.get("friction") is not None:
+        friction_spec = _mapping(robot_spec["friction"], "robot.friction")
+        friction = {}
+        for name, value in friction_spec.items():
+            key = f"robot.friction.{name}"
+            friction[name] = parse_number(value, key)
+            if friction[name] < 0:
+                raise TaskError(key, value, "must be >= 0 (viscous coefficient)")
+    gravity = None
+    if robot_spec.get("gravity") is not None:
+        g = robot_spec["gravity"]
+        if not isinstance(g, list) or len(g) != 3:
+            raise TaskError("robot.gravity", g, "must be a list of three numbers [m/s^2]")
+        gravity = [parse_number(v, f"robot.gravity[{i}]") for i, v in enumerate(g)]
+
+    robot = _load_robot(urdf, passive, friction, gravity)
+
+    horizon = _positive(_required(data, "horizon", "horizon"), "horizon")
+
+    start = _state(robot, _required(data, "start", "start"), "start")
+    goal = _state(robot, _required(data, "goal", "goal"), "goal")
+
+    settings = _settings(data.get("solver"))
+    bounds = _bounds(robot, data.get("bounds"))
+    basis, initial = _control(robot, _required(data, "control", "control"), horizon)
+    try:
+        problem = Problem(robot, start, goal, basis, bounds, initial, settings)
+    except ModelError as e:
+        raise TaskError("robot.passive", passive, str(e)) from e
+    return Task(problem, path, urdf)
+
+
+def _load_robot(urdf, passive, friction, gravity) -> Robot:
+    try:
+        resolved = resolve_urdf(urdf)
+    except ModelError as e:
+        raise TaskError("robot.urdf", urdf, str(e)) from e
+    try:
+        model = pin.buildModelFromUrdf(resolved)
+    except Exception as e:
+        raise TaskError("robot.urdf", urdf, f"could not be parsed as a URDF: {e}") from e
+    names = [model.names[j] for j in range(1, model.njoints)]
+    for i, p in enumerate(passive):
+        if p not in names:
+            raise TaskError(f"robot.passive[{i}]", p, f"joint not in the URDF (joints: {', '.join(names)})")
+    if friction:
+        for name in friction:
+            if name not in names:
+                raise TaskError(f"robot.friction.{name}", friction[name],
+                                f"joint not in the URDF (joints: {', '.join(names)})")
+    try:
+        return Robot(model, passive, friction=friction, gravity=gravity, source=urdf)
+    except ModelError as e:
+        raise TaskError("robot.passive", passive, str(e)) from e
+
+
+def _state(robot: Robot, spec: Any, key: str) -> np.ndarray:
+    spec = _mapping(spec, key)
+    names = robot.joint_names
+    for name in spec:
+        if name not in names:
+            raise TaskError(f"{key}.{name}", spec[name], f"joint not in the URDF (joints: {', '.join(names)})")
+    x = np.zeros(robot.state_dim)
+    for name in names:
+        if name not in spec:
+            raise TaskError(f"{key}.{name}", None, "is required: every joint needs [position, velocity]")
+        pair = spec[name]
+        if not isinstance(pair, list) or len(pair) != 2:
+            raise TaskError(f"{key}.{name}", pair, "must be [position, velocity]")
+        x[robot.state_index(name, "position")] = parse_number(pair[0], f"{key}.{name}[0]")
+        x[robot.state_index(name, "velocity")] = parse_number(pair[1], f"{key}.{name}[1]")
+    return x
+
+
+def _bounds(robot: Robot, spec: Any) -> list[Bound]:
+    if spec is None:
+        return []
+    if not isinstance(spec, list):
+        raise TaskError("bounds", spec, "must be a list of {joint, quantity, lower, upper}")
+    bounds = []
+    for i, item in enumerate(spec):
+        key = f"bounds[{i}]"
+        item = _mapping(item, key, BOUND_KEYS)
+        joint = _required(item, "joint", f"{key}.joint")
+        if joint not in robot.joint_names:
+            raise TaskError(f"{key}.joint", joint, f"joint not in the URDF (joints: {', '.join(robot.joint_names)})")
+        quantity = _required(item, "quantity", f"{key}.quantity")
+        if quantity not in ("position", "velocity"):
+            raise TaskError(f"{key}.quantity", quantity, "must be 'position' or 'velocity'")
+        if "lower" not in item and "upper" not in item:
+            raise TaskError(key, dict(item), "needs 'lower', 'upper' or both")
+        lower = parse_number(item["lower"], f"{key}.lower") if item.get("lower") is not None else -math.inf
+        upper = parse_number(item["upper"], f"{key}.upper") if item.get("upper") is not None else math.inf
+        if not lower < upper:
+            raise TaskError(f"{key}.lower", item.get("lower"), f"must be < upper = {item.get('upper')}")
+        bounds.append(Bound(robot.state_index(joint, quantity), lower, upper, f"{joint}.{quantity}"))
+    return bounds
+
+
+def _control(robot: Robot, spec: Any, horizon: float) -> tuple[ControlBasis, np.ndarray | None]:
+    spec = _mapping(spec, "control", CONTROL_KEYS)
+    name = spec.get("basis", FourierBasis.name)
+    if name not in BASES:
+        raise TaskError("control.basis", name, f"unknown basis (available: {', '.join(sorted(BASES))})")
+    harmonics = _positive(_required(spec, "harmonics", "control.harmonics"), "control.harmonics", integer=True)
+    basis = BASES[name](harmonics, horizon)
+    initial = spec.get("initial")
+    if initial is not None:
+        s = basis.parameter_size(robot.m)
+        if not isinstance(initial, list):
+            raise TaskError("control.initial", initial, f"must be a list of {s} numbers")
+        if len(initial) != s:
+            raise TaskError(
+                "control.initial",
+                initial,
+                f"must have {s} entries ({basis.n_functions} per active joint x {robot.m} active joint(s)), "
+                f"got {len(initial)}",
+            )
+        initial = np.array([parse_number(v, f"control.initial[{i}]") for i, v in enumerate(initial)])
+    return basis, initial
+
+
+def _settings(spec: Any) -> SolverSettings:
+    if spec is None:
+        return SolverSettings()
+    spec = _mapping(spec, "solver", SOLVER_KEYS)
+    values = {}
+    for name, value in spec.items():
+        values[name] = _positive(value, f"solver.{name}", integer=name in INTEGER_SOLVER_KEYS)
+    return SolverSettings(**values)
