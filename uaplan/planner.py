@@ -1,39 +1,45 @@
 """The imbalanced Jacobian algorithm (19) with step control.
 
-The error is that of the *extended* system (12),
+Each iteration moves lambda along d = -J^# e (19): the error e is that of the *extended*
+system (10), the Jacobian J that of the *regularized* system (11).  With x_pen the penalty
+state, x_reg = integral of r(x) = x^T x, and P* = ``penalty_target * tolerance``:
 
-    e = (x(T) - x_d,  max(x_pen(T) - c tol, 0)),
+    e = ( x(T) - x_d ,  log(x_pen(T) / P*) if x_pen(T) > P* else 0 ),
+    J = ( dx(T)/dlambda ;  (dx_pen(T)/dlambda + rho P* dx_reg(T)/dlambda) / x_pen(T) ).
 
-the Jacobian that of the *regularized* system (18),
+The paper's plain iteration (fixed gamma, row x_pen with r(x) = x^T x) converges on PR-bar but
+diverges on RR-bar at the paper's gamma = 0.5 and stalls for hundreds of iterations where a bound
+binds.  The changes, and why each is there:
 
-    J = (dx(T)/dlambda;  dx_pen(T)/dlambda + rho dx_reg(T)/dlambda),
-
-and each iteration moves lambda along the direction d = -J^# e of (19).  The paper takes a fixed
-fraction gamma of d.  That is fragile: on the RR-bar task the paper's gamma = 0.5 diverges from
-the paper's lambda0, and a fixed gamma needs many iterations where the error is already small.
-The safeguards, and why each is there:
-
-* **Step control.**  The step factor alpha starts at gamma.  A trial step that does not reduce
-  ||e|| (or gives a non-finite state) is halved and retried from the same lambda; an accepted step
-  lets alpha grow (x2) up to ``max_step``, so the iteration turns into full Gauss-Newton steps,
-  with quadratic convergence, once the model is trustworthy.  The user's gamma is therefore only
-  the starting point, never a value to find by trial.
-* **Pseudo-inverse by SVD.**  Far from every bound the penalty gradient underflows and the
-  penalty row is carried by rho * d(x_reg); J J^T is then badly conditioned, so J^# e is the
-  minimum-norm least-squares solution computed by SVD, discarding singular values below
-  ``1e-13`` of the largest.
-* **Light regularization.**  rho ~ 1e-6 keeps the penalty row alive without letting the
-  regularization dominate the direction (rho = 1, the paper's r(x) = x^T x, stalls where a bound
-  binds; 1e-8 loses the row to rounding).
+* **Step control.**  The step factor alpha starts at the user's gamma.  A trial step that does
+  not lower ||e|| (or leaves a non-finite state) is halved and retried from the same lambda; an
+  accepted step doubles alpha, up to ``max_step`` (1 = full Gauss-Newton step), so the iteration
+  ends with quadratic convergence.  gamma is a starting point, never a value to find by trial.
+* **Uphill escape.**  Where the error has a shallow local minimum (the RR-bar tasks), steps that
+  lower the error exist only at vanishing alpha.  After ``MONOTONE_REACH`` halvings without a
+  decrease, the first trial whose error stays below ``UPHILL_FACTOR`` times the best so far is
+  taken instead, as the plain iteration would, and alpha is halved for the next iteration.
 * **Penalty target.**  p(x, beta) never vanishes, so the penalty row asks only for the penalty
-  above ``penalty_target * tolerance``; asking for 0 would chase an unreachable floor.
+  above P*; asking for 0 would chase an unreachable floor.
+* **Logarithmic penalty row.**  Inside the smooth plus function the penalty is exponential in the
+  distance to a bound, so its linearization mispredicts by a factor e^(beta * step); its
+  logarithm is nearly linear in that distance, and Gauss-Newton on it converges where the plain
+  row crawls (a binding bound).
+* **Row activation and light regularization.**  While x_pen(T) is below ``ROW_ACTIVATION`` P*
+  the bound is far and its row would only constrain the step (with rho dx_reg it asks that
+  integral of x^T x stay fixed, whatever rho is): it is left out.  Where it is used, the
+  regularization enters relative to the target (rho P*), light enough not to steer the step
+  (rho = 1 of the paper stalls on binding bounds) while keeping the row non-zero.
+* **Pseudo-inverse by SVD.**  J^# e is the minimum-norm least-squares solution, singular values
+  below ``RCOND`` of the largest discarded, so a nearly singular J J^T gives no blow-up.
 
-Non-convergence, a stall (no step reduces the error) and divergence are returned as a status in
-the :class:`~uaplan.result.PlanResult`, never raised.
+Non-convergence, a stall (no step is acceptable) and divergence are returned as a status in the
+:class:`~uaplan.result.PlanResult`, never raised.
 """
 
 from __future__ import annotations
 
+import math
 import time
 from typing import Callable, NamedTuple
 
@@ -47,18 +53,18 @@ from .verification import verify
 #: Smallest step factor tried before the iteration is declared stalled.
 MIN_STEP = 1e-6
 #: The step search halves the step looking for a lower error down to this fraction of the
-#: step it started from; only then does it accept an uphill step (the first one tried).
+#: step it started from before it takes an uphill step.
 MONOTONE_REACH = 1.0 / 16.0
-#: An uphill step is accepted only while its error stays below this multiple of the best.
+#: An uphill step is taken only while its error stays below this multiple of the best so far.
 UPHILL_FACTOR = 2.0
-#: The penalty row enters J only once the penalty exceeds this fraction of its target.
-ROW_ACTIVATION = float(__import__("os").environ.get("ACT", "1e-2"))
+#: The penalty row enters J once the penalty exceeds this fraction of its target P*.
+ROW_ACTIVATION = 1e-2
 #: Singular values of J below this fraction of the largest are discarded.
 RCOND = 1e-13
 
 
 class Iteration(NamedTuple):
-    """Progress report passed to the callback after every iteration.
+    """Progress report passed to the callback after lambda0 and after every iteration.
 
     Attributes:
         iteration: Iteration number (0 for lambda0).
@@ -66,7 +72,7 @@ class Iteration(NamedTuple):
         end_point_error: ||x(T) - x_d||.
         penalty: x_pen(T).
         step: Step factor alpha taken (0 for lambda0).
-        trials: End-point evaluations the step control needed.
+        trials: End-point evaluations the step search needed.
     """
 
     iteration: int
@@ -95,52 +101,51 @@ class ImbalancedJacobianPlanner:
 
     # ----------------------------------------------------------------------------------------
     def error(self, trajectory: Trajectory) -> np.ndarray:
-        """Extended-system error e of Eq. (12)."""
+        """Extended-system error e of Eq. (12), with the penalty row in log form."""
         e = trajectory.final_state - self.problem.goal
         if self._has_bounds:
-            e = np.append(e, max(trajectory.penalty - self._target, 0.0))
+            excess = trajectory.penalty / self._target
+            e = np.append(e, math.log(excess) if excess > 1.0 else 0.0)
         return e
 
     def jacobian(self, trajectory: Trajectory) -> np.ndarray:
-        """Regularized-system Jacobian J of Eq. (18)."""
+        """Regularized-system Jacobian J of Eq. (18); the penalty row only near a bound."""
         J = trajectory.jacobian
         if self._has_bounds and trajectory.penalty > ROW_ACTIVATION * self._target:
-            row = trajectory.penalty_gradient + self.settings.regularization * trajectory.regularization_gradient
-            J = np.vstack((J, row))
+            rho = self.settings.regularization * self._target
+            row = trajectory.penalty_gradient + rho * trajectory.regularization_gradient
+            J = np.vstack((J, row / trajectory.penalty))
         return J
 
     @staticmethod
     def direction(J: np.ndarray, e: np.ndarray) -> np.ndarray:
-        """d = -J^# e of (19): the minimum-norm least-squares solution of J d = -e, by SVD."""
+        """d = -J^# e of (19): the minimum-norm least-squares solution of J d = -e, by SVD.
+
+        ``e`` may be longer than J (the penalty row left out): its first rows are used.
+        """
         d, *_ = np.linalg.lstsq(J, -e[: J.shape[0]], rcond=RCOND)
         return d
 
-    def predicted_error(self, trajectory: Trajectory, d: np.ndarray, alpha: float) -> np.ndarray:
-        """The extended error (12) that the linearization predicts after the step alpha d.
-
-        The penalty row uses the extended system's own gradient (not the regularized row of J):
-        it is the extended error the step will be judged by.
-        """
-        e = trajectory.final_state + alpha * (trajectory.jacobian @ d) - self.problem.goal
-        if self._has_bounds:
-            predicted_penalty = trajectory.penalty + alpha * (trajectory.penalty_gradient @ d)
-            e = np.append(e, max(predicted_penalty - self._target, 0.0))
-        return e
-
-    def mismatch(self, trajectory, e, d, alpha, e_new) -> float:
-        """How far the error after a step is from the linear prediction, relative to the
-        change predicted: 0 when the model is exact, about 1 when it explains nothing."""
-        predicted = self.predicted_error(trajectory, d, alpha)
-        change = np.linalg.norm(e - predicted)
-        if change == 0.0:
-            return np.inf
-        return float(np.linalg.norm(e_new - predicted) / change)
-
-    def _report(self, *args) -> None:
-        if self.callback is not None:
-            self.callback(Iteration(*args))
-
     # ----------------------------------------------------------------------------------------
+    def _search(self, lam, d, alpha, current, best):
+        """Step search: (alpha, trajectory, error, norm, downhill) or None when stalled."""
+        fallback = None
+        trial, trials = alpha, 0
+        while trial >= MIN_STEP:
+            trials += 1
+            candidate = self.end_point_map(lam + trial * d, jacobian=True)
+            if candidate.finite:
+                e = self.error(candidate)
+                norm = float(np.linalg.norm(e))
+                if norm < current:
+                    return trial, candidate, e, norm, True, trials
+                if fallback is None and norm <= UPHILL_FACTOR * best:
+                    fallback = (trial, candidate, e, norm, False)
+            trial *= 0.5
+            if fallback is not None and trial < alpha * MONOTONE_REACH:
+                break
+        return None if fallback is None else (*fallback, trials)
+
     def solve(self) -> PlanResult:
         """Run the iteration; the result carries a status instead of raising on failure."""
         settings, problem = self.settings, self.problem
@@ -149,68 +154,41 @@ class ImbalancedJacobianPlanner:
         trajectory = self.end_point_map(lam, jacobian=True)
         norms: list[float] = []
         steps_taken: list[float] = []
-        status = Status.MAX_ITERATIONS
         if not trajectory.finite:
             status = Status.DIVERGED
         else:
+            status = Status.MAX_ITERATIONS
             e = self.error(trajectory)
             norms.append(float(np.linalg.norm(e)))
             steps_taken.append(0.0)
-            self._report(0, norms[-1], self._end_point_error(trajectory), trajectory.penalty, 0.0, 1)
-            alpha = settings.gamma
-            best = norms[-1]
+            self._report(0, norms[-1], trajectory, 0.0, 1)
+            alpha, best = settings.gamma, norms[-1]
             for iteration in range(1, settings.max_iterations + 1):
                 if norms[-1] <= settings.tolerance:
-                    status = Status.CONVERGED
                     break
                 d = self.direction(self.jacobian(trajectory), e)
-                trials, fallback, accepted = 0, None, None
-                trial = alpha
-                while trial >= MIN_STEP:
-                    trials += 1
-                    candidate = self.end_point_map(lam + trial * d, jacobian=True)
-                    if candidate.finite:
-                        e_candidate = self.error(candidate)
-                        norm = float(np.linalg.norm(e_candidate))
-                        if norm < norms[-1]:
-                            accepted = (trial, candidate, e_candidate, norm)
-                            break
-                        if fallback is None and norm <= UPHILL_FACTOR * best:
-                            fallback = (trial, candidate, e_candidate, norm)
-                    trial *= 0.5
-                    if fallback is not None and trial < alpha * MONOTONE_REACH:
-                        break
-                downhill = accepted is not None
-                accepted = accepted or fallback
-                if accepted is None:
+                found = self._search(lam, d, alpha, norms[-1], best)
+                if found is None:
                     status = Status.STALLED
                     break
-                alpha, trajectory, e, norm = accepted
+                alpha, trajectory, e, norm, downhill, trials = found
                 lam = lam + alpha * d
                 norms.append(norm)
                 steps_taken.append(alpha)
-                self._report(
-                    iteration, norm, self._end_point_error(trajectory), trajectory.penalty, alpha, trials
-                )
                 best = min(best, norm)
+                self._report(iteration, norm, trajectory, alpha, trials)
                 alpha = min(2.0 * alpha, settings.max_step) if downhill else 0.5 * alpha
-            else:
-                if norms[-1] <= settings.tolerance:
-                    status = Status.CONVERGED
+            if norms[-1] <= settings.tolerance:
+                status = Status.CONVERGED
         elapsed = time.perf_counter() - started
         return PlanResult.build(
-            problem,
-            lam,
-            trajectory,
-            status,
-            np.array(norms),
-            np.array(steps_taken),
-            elapsed,
-            verify(problem, lam),
+            problem, lam, trajectory, status, np.array(norms), np.array(steps_taken), elapsed, verify(problem, lam)
         )
 
-    def _end_point_error(self, trajectory: Trajectory) -> float:
-        return float(np.linalg.norm(trajectory.final_state - self.problem.goal))
+    def _report(self, iteration: int, norm: float, trajectory: Trajectory, alpha: float, trials: int) -> None:
+        if self.callback is not None:
+            end_point_error = float(np.linalg.norm(trajectory.final_state - self.problem.goal))
+            self.callback(Iteration(iteration, norm, end_point_error, trajectory.penalty, alpha, trials))
 
 
 def plan(problem: Problem, callback: Callable[[Iteration], None] | None = None) -> PlanResult:

@@ -31,7 +31,8 @@ class SolverSettings:
         max_iterations: Jacobian iterations before giving up.
         steps: RK4 steps on [0, T].
         beta: Sharpness of the smooth plus function p(x, beta) (10).
-        regularization: Weight rho of the regularization row, rho * integral of x^T x (11).
+        regularization: Weight rho of r(x) = x^T x (11) in the penalty row, relative to the
+            penalty target (the row's extra state is x_pen + rho P* x_reg).
         max_step: Largest step factor the step control may grow to (1 = full Gauss-Newton step).
         penalty_target: The penalty row asks only for the penalty above
             ``penalty_target * tolerance`` (the smooth plus function never vanishes).
