@@ -18,6 +18,10 @@ class ModelError(UaplanError):
     """The robot model cannot be used for planning (bad URDF, joint, passive mask, inertia)."""
 
 
+#: The ``value`` of a :class:`TaskError` for a key that is missing.
+MISSING = type("Missing", (), {"__repr__": lambda self: "<missing>"})()
+
+
 class TaskError(UaplanError):
     """A task file (or a task built in code) holds an invalid value.
 
@@ -34,7 +38,8 @@ class TaskError(UaplanError):
         self.value = value
         self.reason = reason
         where = f"{path}: " if path else ""
-        super().__init__(f"{where}{key} = {value!r}: {reason}")
+        shown = f"{key} is missing" if value is MISSING else f"{key} = {value!r}"
+        super().__init__(f"{where}{shown}: {reason}")
 
     def in_file(self, path: str) -> "TaskError":
         """The same error, located in the task file ``path``."""

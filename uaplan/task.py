@@ -20,7 +20,7 @@ import pinocchio as pin
 
 from .basis import BASES, ControlBasis, FourierBasis
 from .constraints import Bound
-from .errors import ModelError, TaskError
+from .errors import MISSING, ModelError, TaskError
 from .problem import Problem, SolverSettings
 from .robot import EXAMPLE_ROBOT_DATA_PREFIX, Robot, resolve_urdf
 
@@ -103,7 +103,7 @@ def _mapping(value: Any, key: str, allowed: tuple[str, ...] | None = None) -> Ma
 
 def _required(mapping: Mapping, name: str, key: str) -> Any:
     if name not in mapping:
-        raise TaskError(key, None, "is required")
+        raise TaskError(key, MISSING, "is required")
     return mapping[name]
 
 
@@ -223,7 +223,7 @@ def _state(robot: Robot, spec: Any, key: str) -> np.ndarray:
     x = np.zeros(robot.state_dim)
     for name in names:
         if name not in spec:
-            raise TaskError(f"{key}.{name}", None, "is required: every joint needs [position, velocity]")
+            raise TaskError(f"{key}.{name}", MISSING, "every joint needs [position, velocity]")
         pair = spec[name]
         if not isinstance(pair, list) or len(pair) != 2:
             raise TaskError(f"{key}.{name}", pair, "must be [position, velocity]")

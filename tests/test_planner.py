@@ -1,0 +1,117 @@
+"""The imbalanced Jacobian planner (19): the paper's four cases, binding bounds, failures as data.
+
+Every plan is judged by the dense DOP853 re-simulation, not by the planner's own RK4 grid.
+"""
+
+import os
+
+import numpy as np
+import pytest
+
+from uaplan import Bound, FourierBasis, Problem, SolverSettings, Status, load_task, plan
+from uaplan.planner import ImbalancedJacobianPlanner
+from conftest import EXAMPLES, pr_robot, rr_robot
+
+# iteration bounds: measured counts with headroom, so a regression in the step control shows
+PAPER_CASES = {
+    "pr_frictionless.yaml": 100,
+    "pr_friction.yaml": 100,
+    "rr_frictionless.yaml": 40,
+    "rr_friction.yaml": 40,
+}
+
+
+def assert_verified(result, tolerance=1e-6):
+    v = result.verification
+    assert result.status is Status.CONVERGED, result.summary()
+    assert result.success
+    assert v.terminal_error <= tolerance, result.summary()
+    assert v.bounds_held and all(b.violation == 0 for b in v.bounds), result.summary()
+    # the error really went down, from the first to the last iterate
+    assert result.error_norms[0] > 1e3 * result.error_norms[-1]
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("example", PAPER_CASES)
+def test_paper_example_converges_and_verifies(example):
+    result = plan(load_task(os.path.join(EXAMPLES, example)).problem)
+    assert_verified(result)
+    assert result.iterations <= PAPER_CASES[example]
+
+
+def test_rr_at_papers_gamma_converges_where_plain_iteration_diverges():
+    """gamma = 0.5 from lambda0 = (1, 0, ...): the plain iteration (19) leaves the basin."""
+    problem = load_task(os.path.join(EXAMPLES, "rr_frictionless.yaml")).problem.with_settings(steps=200)
+    planner = ImbalancedJacobianPlanner(problem)
+    lam = np.array(problem.initial)
+    end_point_map = planner.end_point_map
+    norms = []
+    for _ in range(30):  # the paper's iteration, fixed gamma, no safeguards
+        trajectory = end_point_map(lam, jacobian=True)
+        e = planner.error(trajectory)
+        norms.append(np.linalg.norm(e))
+        lam = lam + problem.settings.gamma * planner.direction(planner.jacobian(trajectory), e)
+    assert min(norms[5:]) > 1e-2, "the plain iteration was expected not to converge here"
+    result = plan(problem)
+    # on this coarse grid the iteration converges (the dense check is the examples' test)
+    assert result.error_norms[-1] <= problem.settings.tolerance and result.iterations <= 30
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("robot", ["pr", "rr"])
+def test_binding_bound_converges(robot):
+    """Bounds that the unbounded solution would cross: the penalty row has to do real work."""
+    if robot == "pr":
+        # the paper's PR-bar with friction reaches x1 = 0.53 with |x1| < 0.6; here |x1| < 0.35
+        r, x0, xd, T, bound, gamma = pr_robot(0.02), [0, 0, -np.pi / 2, 0], [0, 0, np.pi / 2, 0], 1.0, Bound(0, -0.35, 0.35, "cart.position"), 0.15
+        loose = Bound(0, -0.6, 0.6, "cart.position")
+    else:
+        # the paper's RR-bar reaches |x2| = 4.0 with |x2| < 7.5; here |x2| < 3
+        r, x0, xd, T, bound, gamma = rr_robot(0.0), [0, 0, np.pi / 4, 0], [0, 0, -np.pi / 4, 0], 2.0, Bound(1, -3.0, 3.0, "shoulder.velocity"), 0.5
+        loose = Bound(1, -7.5, 7.5, "shoulder.velocity")
+    settings = SolverSettings(gamma=gamma, steps=1000, max_iterations=300)
+    penalties = []
+    problem = Problem(r, x0, xd, FourierBasis(4, T), [bound], settings=settings)
+    result = plan(problem, callback=lambda it: penalties.append(it.penalty))
+    assert_verified(result)
+    assert result.iterations <= 120
+    # it binds: the penalty rose above its target during the iteration ...
+    assert max(penalties) > settings.penalty_target * settings.tolerance
+    # ... and the loosely bounded plan from the same start would leave the tight bound
+    loose_result = plan(Problem(r, x0, xd, FourierBasis(4, T), [loose], settings=settings.replace(steps=200)))
+    reached = loose_result.verification.bounds[0]
+    assert max(reached.maximum, -reached.minimum) > bound.upper
+
+
+def test_non_convergence_is_a_status_not_an_exception():
+    problem = load_task(os.path.join(EXAMPLES, "pr_friction.yaml")).problem.with_settings(steps=100, max_iterations=3)
+    result = plan(problem)
+    assert result.status is Status.MAX_ITERATIONS and not result.success
+    assert result.iterations == 3 and len(result.error_norms) == 4
+    assert "iteration limit" in result.message
+
+
+def test_divergent_start_is_a_status_not_an_exception():
+    problem = load_task(os.path.join(EXAMPLES, "rr_friction.yaml")).problem.with_settings(steps=50)
+    lam = np.zeros(problem.parameter_size)
+    lam[0] = 1e200
+    problem = Problem(problem.robot, problem.start, problem.goal, problem.basis, problem.bounds, lam, problem.settings)
+    result = plan(problem)
+    assert result.status is Status.DIVERGED and not result.success
+    assert "not finite" in result.message
+
+
+def test_unverified_when_grid_is_too_coarse():
+    """Converged on a 30-step RK4 grid, but the dense re-simulation misses the goal."""
+    problem = load_task(os.path.join(EXAMPLES, "rr_friction.yaml")).problem.with_settings(steps=30)
+    result = plan(problem)
+    assert result.status is Status.UNVERIFIED and not result.success
+    assert result.error_norms[-1] <= 1e-6 < result.verification.terminal_error
+
+
+def test_result_torque_is_feedback_law_on_grid():
+    problem = load_task(os.path.join(EXAMPLES, "rr_friction.yaml")).problem.with_settings(steps=100, max_iterations=2)
+    result = plan(problem)
+    k = 37
+    np.testing.assert_allclose(result.tau[k], problem.system.torque(result.x[k], result.u[k]))
+    np.testing.assert_allclose(result.u[:, 0], problem.basis.controls(result.lam, result.t, 1)[:, 0], atol=1e-12)
