@@ -8,9 +8,9 @@ import os
 import numpy as np
 import pytest
 
-from uaplan import Bound, FourierBasis, Problem, SolverSettings, Status, load_task, plan
+from uaplan import Bound, FourierBasis, Problem, Robot, SolverSettings, Status, load_task, plan
 from uaplan.planner import ImbalancedJacobianPlanner
-from conftest import EXAMPLES, pr_robot, rr_robot
+from conftest import DATA, EXAMPLES, pr_robot, rr_robot
 
 # iteration bounds: measured counts with headroom, so a regression in the step control shows
 PAPER_CASES = {
@@ -115,3 +115,17 @@ def test_result_torque_is_feedback_law_on_grid():
     k = 37
     np.testing.assert_allclose(result.tau[k], problem.system.torque(result.x[k], result.u[k]))
     np.testing.assert_allclose(result.u[:, 0], problem.basis.controls(result.lam, result.t, 1)[:, 0], atol=1e-12)
+
+
+@pytest.mark.slow
+def test_two_passive_joints_are_planned():
+    """A planar three-link arm, shoulder active, elbow and wrist passive with URDF friction."""
+    robot = Robot.from_urdf(os.path.join(DATA, "rrr.urdf"), ["elbow", "wrist"])
+    start = robot.state({"shoulder": 0.0, "elbow": np.pi / 4, "wrist": 0.0}, {})
+    goal = robot.state({"shoulder": 0.5, "elbow": 0.0, "wrist": 0.3}, {})
+    settings = SolverSettings(gamma=0.5, steps=800, tolerance=1e-5, max_iterations=200)
+    bound = Bound(robot.state_index("shoulder", "velocity"), -8.0, 8.0, "shoulder.velocity")
+    result = plan(Problem(robot, start, goal, FourierBasis(5, 3.0), [bound], settings=settings))
+    assert_verified(result, tolerance=1e-5)
+    assert result.iterations <= 80
+    np.testing.assert_allclose(result.verification.x[-1], goal, atol=1e-5)
