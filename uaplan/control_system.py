@@ -62,17 +62,21 @@ class ControlSystem:
         ddq_b = -M_bb_inv @ (h[r.idx_b] + r.damping_b * v[r.idx_b])
         return ddq_b, M_bb_inv, M
 
-    def dynamics(self, x: np.ndarray, u: np.ndarray) -> np.ndarray:
-        """x' = f(x) + G(x) u (5)."""
+    def _state_derivative(self, x: np.ndarray, u: np.ndarray, ddq_b: np.ndarray) -> np.ndarray:
         r = self.robot
-        theta, v = r.split(x)
-        ddq_b, _, _ = self._passive_acceleration(r.configuration(theta), v, np.asarray(u, float))
         dx = np.empty(self.state_dim)
         dx[r.x_qa] = x[r.x_va]
         dx[r.x_va] = u
         dx[r.x_qb] = x[r.x_vb]
         dx[r.x_vb] = ddq_b
         return dx
+
+    def dynamics(self, x: np.ndarray, u: np.ndarray) -> np.ndarray:
+        """x' = f(x) + G(x) u (5)."""
+        r = self.robot
+        theta, v = r.split(x)
+        ddq_b, _, _ = self._passive_acceleration(r.configuration(theta), v, np.asarray(u, float))
+        return self._state_derivative(x, u, ddq_b)
 
     def drift(self, x: np.ndarray) -> np.ndarray:
         """f(x) of (5)."""
@@ -112,12 +116,7 @@ class ControlSystem:
         A[r.x_vb, r.pos_in_x] = sol[:, :nv]
         A[r.x_vb, r.vel_in_x] = sol[:, nv:2 * nv]
         B[r.x_vb] = sol[:, 2 * nv:]
-        dx = np.empty(self.state_dim)
-        dx[r.x_qa] = x[r.x_va]
-        dx[r.x_va] = u
-        dx[r.x_qb] = x[r.x_vb]
-        dx[r.x_vb] = ddq_b
-        return dx, A, B
+        return self._state_derivative(x, u, ddq_b), A, B
 
     def torque(self, x: np.ndarray, u: np.ndarray) -> np.ndarray:
         """Actuator torques tau of the feedback law (3) that realise u at state x.

@@ -83,6 +83,15 @@ def resolve_urdf(urdf: str) -> str:
     return urdf
 
 
+def load_model(urdf: str) -> "pin.Model":
+    """Pinocchio's model of a URDF given as a file path or as ``example-robot-data:NAME``."""
+    path = resolve_urdf(urdf)
+    try:
+        return pin.buildModelFromUrdf(path)
+    except Exception as e:
+        raise ModelError(f"URDF {urdf!r} could not be parsed by Pinocchio: {e}") from e
+
+
 class Robot:
     """A Pinocchio model with passive joints, viscous friction and gravity.
 
@@ -192,12 +201,7 @@ class Robot:
         gravity: npt.ArrayLike | None = None,
     ) -> "Robot":
         """Load a URDF file (or ``example-robot-data:NAME``) with its passive joints."""
-        path = resolve_urdf(urdf)
-        try:
-            model = pin.buildModelFromUrdf(path)
-        except Exception as e:
-            raise ModelError(f"URDF {urdf!r} could not be parsed by Pinocchio: {e}") from e
-        return cls(model, passive, friction=friction, gravity=gravity, source=urdf)
+        return cls(load_model(urdf), passive, friction=friction, gravity=gravity, source=urdf)
 
     def joint(self, name: str) -> Joint:
         """The joint called ``name``."""

@@ -16,13 +16,12 @@ from dataclasses import dataclass
 from typing import Any, Mapping
 
 import numpy as np
-import pinocchio as pin
 
 from .basis import BASES, ControlBasis, FourierBasis
 from .constraints import Bound
 from .errors import MISSING, ModelError, TaskError
 from .problem import Problem, SolverSettings
-from .robot import EXAMPLE_ROBOT_DATA_PREFIX, Robot, resolve_urdf
+from .robot import EXAMPLE_ROBOT_DATA_PREFIX, Robot, load_model
 
 TOP_KEYS = ("robot", "horizon", "start", "goal", "bounds", "control", "solver")
 ROBOT_KEYS = ("urdf", "passive", "friction", "gravity")
@@ -192,13 +191,9 @@ def task_from_mapping(data: Any, base_dir: str = ".", path: str | None = None) -
 
 def _load_robot(urdf, passive, friction, gravity) -> Robot:
     try:
-        resolved = resolve_urdf(urdf)
+        model = load_model(urdf)
     except ModelError as e:
         raise TaskError("robot.urdf", urdf, str(e)) from e
-    try:
-        model = pin.buildModelFromUrdf(resolved)
-    except Exception as e:
-        raise TaskError("robot.urdf", urdf, f"could not be parsed as a URDF: {e}") from e
     names = [model.names[j] for j in range(1, model.njoints)]
     for i, p in enumerate(passive):
         if p not in names:
