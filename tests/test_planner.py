@@ -129,3 +129,35 @@ def test_two_passive_joints_are_planned():
     assert_verified(result, tolerance=1e-5)
     assert result.iterations <= 80
     np.testing.assert_allclose(result.verification.x[-1], goal, atol=1e-5)
+
+
+def test_penalty_row_is_left_out_far_from_bounds_and_logarithmic_near_them():
+    problem = load_task(os.path.join(EXAMPLES, "pr_friction.yaml")).problem.with_settings(steps=100)
+    planner = ImbalancedJacobianPlanner(problem)
+    far = planner.end_point_map(np.array(problem.initial), jacobian=True)
+    assert far.penalty < 1e-8 and planner.jacobian(far).shape == (4, 9)
+    assert planner.error(far)[-1] == 0.0
+    lam = np.array(problem.initial)
+    lam[0] = 6.0  # drives the cart through x1 = 0.6
+    near = planner.end_point_map(lam, jacobian=True)
+    target = problem.settings.penalty_target * problem.settings.tolerance
+    J, e = planner.jacobian(near), planner.error(near)
+    assert J.shape == (5, 9) and e[-1] == pytest.approx(np.log(near.penalty / target))
+    # the row is d log(x_pen + rho P* x_reg): compare with finite differences of the log penalty
+    rho = problem.settings.regularization * target
+    h = 1e-6
+    for i in (0, 3):
+        step = np.zeros(9)
+        step[i] = h
+        plus, minus = planner.end_point_map(lam + step), planner.end_point_map(lam - step)
+        fd = (np.log(plus.penalty + rho * plus.regularization) - np.log(minus.penalty + rho * minus.regularization)) / (2 * h)
+        assert J[4, i] == pytest.approx(fd * (near.penalty + rho * near.regularization) / near.penalty, rel=1e-5)
+
+
+def test_direction_is_finite_for_a_rank_deficient_jacobian():
+    J = np.array([[1.0, 2.0, 3.0], [2.0, 4.0, 6.0]])  # J J^T singular
+    e = np.array([1.0, 2.0])
+    d = ImbalancedJacobianPlanner.direction(J, e)
+    assert np.all(np.isfinite(d))
+    np.testing.assert_allclose(J @ d, -e, atol=1e-12)  # consistent e: solved exactly, minimum norm
+    np.testing.assert_allclose(d, -np.linalg.pinv(J) @ e, atol=1e-12)
