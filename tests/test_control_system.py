@@ -8,26 +8,21 @@ from uaplan import ControlSystem, Robot
 from conftest import DATA, finite_difference, pr_closed_form, pr_robot, rr_closed_form, rr_robot
 
 
-@pytest.mark.parametrize("eps", [0.0, 0.02])
-def test_pr_matches_paper_closed_form(eps, rng):
-    system = ControlSystem(pr_robot(eps))
+@pytest.mark.parametrize(
+    "robot,closed_form,eps",
+    [(pr_robot, pr_closed_form, 0.0), (pr_robot, pr_closed_form, 0.02),
+     (rr_robot, rr_closed_form, 0.0), (rr_robot, rr_closed_form, 0.15)],
+    ids=["pr-frictionless", "pr-friction", "rr-frictionless", "rr-friction"],
+)
+def test_f_and_G_match_paper_closed_forms(robot, closed_form, eps, rng):
+    system = ControlSystem(robot(eps))
     for _ in range(20):
         x = rng.uniform(-3, 3, 4)
-        f, G = pr_closed_form(x, eps)
+        f, G = closed_form(x, eps)
         np.testing.assert_allclose(system.drift(x), f, rtol=0, atol=1e-10)
         np.testing.assert_allclose(system.input_matrix(x), G, rtol=0, atol=1e-10)
         u = rng.normal(size=1)
         np.testing.assert_allclose(system.dynamics(x, u), f + G @ u, rtol=0, atol=1e-10)
-
-
-@pytest.mark.parametrize("eps", [0.0, 0.15])
-def test_rr_matches_paper_closed_form(eps, rng):
-    system = ControlSystem(rr_robot(eps))
-    for _ in range(20):
-        x = rng.uniform(-3, 3, 4)
-        f, G = rr_closed_form(x, eps)
-        np.testing.assert_allclose(system.drift(x), f, rtol=0, atol=1e-10)
-        np.testing.assert_allclose(system.input_matrix(x), G, rtol=0, atol=1e-10)
 
 
 def _robots():
