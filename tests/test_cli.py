@@ -79,3 +79,67 @@ def test_missing_task_file_exits_two(tmp_path, capsys):
 
 def test_console_script_is_installed():
     assert shutil.which("uaplan") is not None, "pip install . registers the uaplan command"
+
+
+def test_check_reports_robot_layout_bounds_and_gram_rank(capsys):
+    assert main(["check", os.path.join(EXAMPLES, "pr_friction.yaml")]) == 0
+    out = capsys.readouterr().out
+    assert "pendulum" in out and "passive" in out and "friction 0.02" in out
+    assert "x1 = cart.position" in out and "-0.6 <= cart.position <= 0.6" in out
+    assert "rank 4 of 4" in out and "ok:" in out
+
+
+def test_check_finds_singular_lambda0(tmp_path, capsys):
+    """Frictionless RR-bar at rest with u = 0 linearizes to q1'' = u, q2'' = c u: q2 - c q1 and its
+    rate cannot move to first order, so J has rank 2."""
+    task = copy_example(tmp_path, "rr_frictionless.yaml")
+    data = yaml.safe_load(open(task))
+    data["control"]["initial"] = [0] * 9
+    open(task, "w").write(yaml.safe_dump(data))
+    assert main(["check", task]) == 1
+    out = capsys.readouterr().out
+    assert "rank 2 of 4" in out and "singular" in out
+
+
+def test_progress_rewrites_one_line_on_a_terminal():
+    import io
+
+    from uaplan.cli import Progress
+    from uaplan.planner import Iteration
+
+    class Terminal(io.StringIO):
+        def isatty(self):
+            return True
+
+    stream = Terminal()
+    progress = Progress(stream)
+    for k in range(3):
+        progress(Iteration(k, 1.0 / (k + 1), 0.5, 1e-9, 0.5, 1, 0.25))
+    progress.close()
+    text = stream.getvalue()
+    assert text.count("\r") == 3 and text.count("\n") == 1 and "margin +0.2500" in text
+    piped = io.StringIO()
+    Progress(piped)(Iteration(0, 1.0, 1.0, 0.0, 0.0, 1, float("inf")))
+    assert piped.getvalue().endswith("\n") and "\r" not in piped.getvalue() and "margin" not in piped.getvalue()
+
+
+def test_solve_with_plots_then_plot_and_html_from_the_result(tmp_path, capsys):
+    task = copy_example(tmp_path, "rr_friction.yaml", steps=200)
+    out = tmp_path / "r.npz"
+    assert main(["solve", task, "--output", str(out), "--plot", str(tmp_path / "figs"), "--quiet"]) == 0
+    assert sorted(os.listdir(tmp_path / "figs")) == ["bounds.png", "controls.png", "convergence.png", "path.png", "states.png"]
+    assert main(["plot", task, str(out), "--out", str(tmp_path / "again")]) == 0
+    assert len(os.listdir(tmp_path / "again")) == 5
+    assert main(["play", task, str(out), "--html", str(tmp_path / "motion.html")]) == 0
+    assert (tmp_path / "motion.html").stat().st_size > 100_000
+
+
+def test_plot_and_play_refuse_a_result_of_another_task(tmp_path, capsys):
+    task = copy_example(tmp_path, "rr_friction.yaml")
+    other = tmp_path / "other.npz"
+    np.savez(other, t=np.zeros(3), x=np.zeros((3, 6)), u=np.zeros((3, 1)), tau=np.zeros((3, 1)),
+             **{"lambda": np.zeros(9)}, error_norms=np.ones(1), success=False, status="x", message="x")
+    assert main(["plot", task, str(other), "--out", str(tmp_path / "figs")]) == 2
+    assert "states of dimension (6,)" in capsys.readouterr().err and not (tmp_path / "figs").exists()
+    assert main(["play", task, str(tmp_path / "none.npz"), "--html", str(tmp_path / "m.html")]) == 2
+    assert "none.npz: does not exist" in capsys.readouterr().err and not (tmp_path / "m.html").exists()

@@ -1,24 +1,35 @@
-"""Command line: ``uaplan solve TASK.yaml --output result.npz``.
+"""Command line.
 
-Exit status: 0 when the plan converged and the dense re-simulation confirms it, 1 when planning
-ran but did not succeed (the result is still written, marked unsuccessful), 2 on bad input (one
-message naming the file, key and value; nothing is written).
+    uaplan check TASK.yaml                        validate a task and its model, no planning
+    uaplan solve TASK.yaml --output result.npz    plan (--plot DIR, --play, --quiet)
+    uaplan plot  TASK.yaml result.npz --out DIR   figures of a plan
+    uaplan play  TASK.yaml result.npz             meshcat playback (--html motion.html: offline page)
+
+Exit status: 0 success; 1 the work ran but did not succeed (``solve``: not converged or not
+verified, the result is still written and marked unsuccessful; ``check``: a problem found);
+2 bad input (one message naming the file, key and value; nothing is written).
 """
 
 from __future__ import annotations
 
 import argparse
+import math
 import os
 import sys
 import tempfile
 from typing import Sequence
 
-from . import __version__
-from .errors import UaplanError
-from .planner import Iteration, plan
-from .task import load_task
+import numpy as np
 
-EXIT_SUCCESS, EXIT_NOT_CONVERGED, EXIT_BAD_INPUT = 0, 1, 2
+from . import __version__
+from .errors import ResultFileError, UaplanError
+from .planner import Iteration, plan
+from .result import load_result
+from .task import Task, load_task
+
+EXIT_SUCCESS, EXIT_FAILURE, EXIT_BAD_INPUT = 0, 1, 2
+#: Singular values of J below this fraction of the largest count as lost directions.
+RANK_TOLERANCE = 1e-8
 
 
 def get_argument_parser() -> argparse.ArgumentParser:
@@ -28,27 +39,69 @@ def get_argument_parser() -> argparse.ArgumentParser:
     )
     parser.add_argument("--version", action="version", version=f"uaplan {__version__}")
     sub = parser.add_subparsers(dest="command", required=True)
+
+    check = sub.add_parser("check", help="validate a task file and its model without planning")
+    check.add_argument("task", help="YAML task file")
+    check.set_defaults(run=check_command)
+
     solve = sub.add_parser("solve", help="plan the motion of a task file")
     solve.add_argument("task", help="YAML task file")
     solve.add_argument("--output", "-o", help="write the result to this .npz file")
+    solve.add_argument("--plot", metavar="DIR", help="also write the figures into DIR")
+    solve.add_argument("--play", action="store_true", help="play the motion in meshcat afterwards")
     solve.add_argument("--quiet", "-q", action="store_true", help="print only the closing summary")
     solve.set_defaults(run=solve_command)
+
+    plot = sub.add_parser("plot", help="write the figures of a planned motion")
+    plot.add_argument("task", help="YAML task file the result was planned for")
+    plot.add_argument("result", help="result .npz file")
+    plot.add_argument("--out", required=True, metavar="DIR", help="directory for the PNG files")
+    plot.set_defaults(run=plot_command)
+
+    play = sub.add_parser("play", help="play a planned motion in meshcat")
+    play.add_argument("task", help="YAML task file the result was planned for")
+    play.add_argument("result", help="result .npz file")
+    play.add_argument("--html", metavar="FILE", help="write a self-contained HTML animation instead")
+    play.add_argument("--loops", type=int, default=None, help="play this many times (default: until Ctrl-C)")
+    play.set_defaults(run=play_command)
     return parser
 
 
-def _print_progress(iteration: Iteration) -> None:
-    print(
-        f"iter {iteration.iteration:4d}  |e| {iteration.error_norm:.3e}  "
-        f"end-point {iteration.end_point_error:.3e}  penalty {iteration.penalty:.2e}  "
-        f"step {iteration.step:.3g}",
-        flush=True,
-    )
+# ------------------------------------------------------------------------------------------------
+class Progress:
+    """Per-iteration progress: one line rewritten in place on a terminal, plain lines when piped."""
+
+    def __init__(self, stream=None):
+        self.stream = stream or sys.stdout
+        self.live = hasattr(self.stream, "isatty") and self.stream.isatty()
+
+    def __call__(self, it: Iteration) -> None:
+        margin = "" if math.isinf(it.bound_margin) else f"  margin {it.bound_margin:+.4f}"
+        line = (
+            f"iter {it.iteration:4d}  |e| {it.error_norm:.3e}  end-point {it.end_point_error:.3e}  "
+            f"penalty {it.penalty:.2e}{margin}  step {it.step:.3g}"
+        )
+        if self.live:
+            self.stream.write("\r\033[K" + line)
+        else:
+            self.stream.write(line + "\n")
+        self.stream.flush()
+
+    def close(self) -> None:
+        if self.live:
+            self.stream.write("\n")
+            self.stream.flush()
+
+
+def _check_output_directory(option: str, path: str) -> None:
+    directory = os.path.dirname(os.path.abspath(path))
+    if not os.path.isdir(directory):
+        raise UaplanError(f"{option} {path!r}: directory {directory!r} does not exist")
 
 
 def _write_atomically(result, output: str) -> None:
     """Write the .npz next to its destination, then rename: no half-written file is left."""
-    directory = os.path.dirname(os.path.abspath(output))
-    fd, tmp = tempfile.mkstemp(suffix=".npz", dir=directory)
+    fd, tmp = tempfile.mkstemp(suffix=".npz", dir=os.path.dirname(os.path.abspath(output)))
     try:
         with os.fdopen(fd, "wb") as f:
             result.save(f)
@@ -59,28 +112,111 @@ def _write_atomically(result, output: str) -> None:
         raise
 
 
-def solve_command(args: argparse.Namespace) -> int:
-    if args.output is not None:
-        directory = os.path.dirname(os.path.abspath(args.output))
-        if not os.path.isdir(directory):
-            print(f"uaplan: error: --output {args.output!r}: directory {directory!r} does not exist", file=sys.stderr)
-            return EXIT_BAD_INPUT
+def _load_result_for(task: Task, path: str):
+    result = load_result(path)
+    robot = task.problem.robot
+    if result.x.ndim != 2 or result.x.shape[1] != robot.state_dim:
+        raise ResultFileError(path, f"holds states of dimension {result.x.shape[1:]}, the task's robot has "
+                                    f"{robot.state_dim} ({', '.join(robot.state_labels)})")
+    if result.lam.shape != (task.problem.parameter_size,):
+        raise ResultFileError(path, f"holds {result.lam.size} control parameters, the task has "
+                                    f"{task.problem.parameter_size}")
+    return result
+
+
+def describe(task: Task) -> str:
+    """The robot, state layout and bounds of a task, for a terminal."""
+    problem = task.problem
+    robot = problem.robot
+    lines = [f"robot: {task.urdf}", "  joints:"]
+    for j in robot.joints:
+        role = "passive" if j.passive else "active"
+        lines.append(f"    {j.name:16s} {j.kind:10s} {role:8s} friction {robot.damping[j.idx_v]:g}")
+    lines.append(f"  gravity: {np.array2string(robot.gravity, precision=4)}")
+    lines.append("  state x: " + ", ".join(f"x{i + 1} = {label}" for i, label in enumerate(robot.state_labels)))
+    lines.append(f"horizon: {problem.horizon:g} s; basis: {problem.basis!r}; {problem.parameter_size} parameters")
+    if problem.bounds:
+        for b in problem.bounds:
+            lines.append(f"bound: {b.lower:g} <= {b.label} <= {b.upper:g}")
+    else:
+        lines.append("bounds: none")
+    s = problem.settings
+    lines.append(f"solver: gamma {s.gamma:g}, tolerance {s.tolerance:g}, steps {s.steps}, beta {s.beta:g}, "
+                 f"max_iterations {s.max_iterations}")
+    return "\n".join(lines)
+
+
+# ------------------------------------------------------------------------------------------------
+def check_command(args: argparse.Namespace) -> int:
     task = load_task(args.task)
     problem = task.problem
+    print(describe(task))
+    J = problem.end_point_map()(problem.initial, jacobian=True).jacobian
+    if not np.all(np.isfinite(J)):
+        print("controllability: the motion for lambda0 is not finite; choose a smaller control.initial")
+        return EXIT_FAILURE
+    singular = np.linalg.svd(J, compute_uv=False)
+    rank = int(np.sum(singular > RANK_TOLERANCE * singular[0])) if singular[0] > 0 else 0
+    n = problem.robot.state_dim
+    print(f"Gram matrix (9) along lambda0: rank {rank} of {n}; singular values of J: "
+          + ", ".join(f"{v:.3g}" for v in singular))
+    if rank < n:
+        print("controllability: lambda0 is singular: the inertial coupling cannot move the end point in every "
+              "direction from here (try another control.initial, more harmonics or another horizon)")
+        return EXIT_FAILURE
+    print("ok: the task is valid and lambda0 is regular")
+    return EXIT_SUCCESS
+
+
+def solve_command(args: argparse.Namespace) -> int:
+    if args.output is not None:
+        _check_output_directory("--output", args.output)
+    task = load_task(args.task)
+    problem = task.problem
+    progress = None
     if not args.quiet:
-        robot = problem.robot
-        print(f"robot: {task.urdf}")
-        print(f"  active: {', '.join(j.name for j in robot.active_joints)}; "
-              f"passive: {', '.join(j.name for j in robot.passive_joints)}")
-        print(f"  state: ({', '.join(robot.state_labels)})")
-        print(f"  parameters: {problem.parameter_size}, horizon {problem.horizon:g} s, "
-              f"{problem.settings.steps} RK4 steps, gamma {problem.settings.gamma:g}", flush=True)
-    result = plan(problem, callback=None if args.quiet else _print_progress)
+        print(describe(task), flush=True)
+        progress = Progress()
+    result = plan(problem, callback=progress)
+    if progress is not None:
+        progress.close()
     print(result.summary())
     if args.output is not None:
         _write_atomically(result, args.output)
         print(f"result written to {args.output}")
-    return EXIT_SUCCESS if result.success else EXIT_NOT_CONVERGED
+    if args.plot is not None:
+        from .plots import plot_result
+
+        for path in plot_result(problem, result, args.plot):
+            print(f"figure written to {path}")
+    if args.play:
+        from .playback import play
+
+        play(problem, result, task.urdf)
+    return EXIT_SUCCESS if result.success else EXIT_FAILURE
+
+
+def plot_command(args: argparse.Namespace) -> int:
+    task = load_task(args.task)
+    result = _load_result_for(task, args.result)
+    from .plots import plot_result
+
+    for path in plot_result(task.problem, result, args.out):
+        print(f"figure written to {path}")
+    return EXIT_SUCCESS
+
+
+def play_command(args: argparse.Namespace) -> int:
+    task = load_task(args.task)
+    result = _load_result_for(task, args.result)
+    from .playback import export_html, play
+
+    if args.html is not None:
+        _check_output_directory("--html", args.html)
+        print(f"animation written to {export_html(task.problem, result, task.urdf, args.html)}")
+    else:
+        play(task.problem, result, task.urdf, loops=args.loops)
+    return EXIT_SUCCESS
 
 
 def main(argv: Sequence[str] | None = None) -> int:
@@ -92,7 +228,7 @@ def main(argv: Sequence[str] | None = None) -> int:
         print(f"uaplan: error: {e}", file=sys.stderr)
         return EXIT_BAD_INPUT
     except KeyboardInterrupt:
-        print("uaplan: interrupted", file=sys.stderr)
+        print("\nuaplan: interrupted", file=sys.stderr)
         return 130
 
 

@@ -116,6 +116,14 @@ class EndPointMap:
             return self._with_jacobian(lam)
         return self._forward(lam)
 
+    def gram_matrix(self, lam: np.ndarray) -> np.ndarray:
+        """The Gram matrix (9) of the finite representation, J J^T with J = dx(T)/dlambda (18).
+
+        lambda is regular (the end point can be moved in every direction) iff it has full rank 2n.
+        """
+        J = self(lam, jacobian=True).jacobian
+        return J @ J.T
+
     # ----------------------------------------------------------------------------------------
     def _forward(self, lam: np.ndarray) -> Trajectory:
         h, dynamics, penalty = self.h, self.system.dynamics, self.penalty

@@ -44,3 +44,17 @@ class TaskError(UaplanError):
     def in_file(self, path: str) -> "TaskError":
         """The same error, located in the task file ``path``."""
         return TaskError(self.key, self.value, self.reason, path=path)
+
+
+class ResultFileError(UaplanError):
+    """A result file is missing, unreadable or does not fit its task.
+
+    Attributes:
+        path: The result file.
+        reason: What is wrong.
+    """
+
+    def __init__(self, path: str, reason: str):
+        self.path = path
+        self.reason = reason
+        super().__init__(f"{path}: {reason}")

@@ -73,6 +73,8 @@ class Iteration(NamedTuple):
         penalty: x_pen(T).
         step: Step factor alpha taken (0 for lambda0).
         trials: End-point evaluations the step search needed.
+        bound_margin: Smallest distance to a bound on the RK4 grid (negative when violated;
+            ``inf`` without bounds).
     """
 
     iteration: int
@@ -81,6 +83,7 @@ class Iteration(NamedTuple):
     penalty: float
     step: float
     trials: int
+    bound_margin: float
 
 
 class ImbalancedJacobianPlanner:
@@ -188,7 +191,8 @@ class ImbalancedJacobianPlanner:
     def _report(self, iteration: int, norm: float, trajectory: Trajectory, alpha: float, trials: int) -> None:
         if self.callback is not None:
             end_point_error = float(np.linalg.norm(trajectory.final_state - self.problem.goal))
-            self.callback(Iteration(iteration, norm, end_point_error, trajectory.penalty, alpha, trials))
+            margin = min((b.margin(trajectory.x[:, b.index]) for b in self.problem.bounds), default=math.inf)
+            self.callback(Iteration(iteration, norm, end_point_error, trajectory.penalty, alpha, trials, margin))
 
 
 def plan(problem: Problem, callback: Callable[[Iteration], None] | None = None) -> PlanResult:

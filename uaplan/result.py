@@ -3,11 +3,15 @@
 from __future__ import annotations
 
 import enum
+import os
+import zipfile
 from dataclasses import dataclass
+from typing import NamedTuple
 
 import numpy as np
 
 from .end_point_map import Trajectory
+from .errors import ResultFileError
 from .verification import Verification
 
 
@@ -129,3 +133,36 @@ class PlanResult:
             bound_extremes=np.array([[b.minimum, b.maximum] for b in v.bounds], dtype=float).reshape(-1, 2),
             bound_violations=np.array([b.violation for b in v.bounds], dtype=float),
         )
+
+
+class SavedResult(NamedTuple):
+    """A result read back from its ``.npz`` file (the arrays plotting and playback need).
+
+    Attributes have the meaning of those of :class:`PlanResult`.
+    """
+
+    path: str
+    t: np.ndarray
+    x: np.ndarray
+    u: np.ndarray
+    tau: np.ndarray
+    lam: np.ndarray
+    error_norms: np.ndarray
+    success: bool
+    status: str
+    message: str
+
+
+def load_result(path) -> SavedResult:
+    """Read a result written by :meth:`PlanResult.save` (or ``uaplan solve --output``)."""
+    path = os.fspath(path)
+    try:
+        with np.load(path) as data:
+            return SavedResult(
+                path, data["t"], data["x"], data["u"], data["tau"], data["lambda"], data["error_norms"],
+                bool(data["success"]), str(data["status"]), str(data["message"]),
+            )
+    except FileNotFoundError:
+        raise ResultFileError(path, "does not exist") from None
+    except (OSError, ValueError, KeyError, zipfile.BadZipFile) as e:
+        raise ResultFileError(path, f"is not a uaplan result file ({e})") from e

@@ -268,6 +268,37 @@ class Robot:
             x[self.state_index(name, "velocity")] = value
         return x
 
+    def end_effector(self) -> tuple[int, np.ndarray]:
+        """The end of the last link: (joint id, offset in that joint's frame).
+
+        The URDF frame attached to the last joint farthest from it (a fixed ``tip`` frame, for
+        instance); without one, the point twice as far as the last link's centre of mass, which
+        is the end of a uniform rod.
+        """
+        last = self.model.njoints - 1
+        offsets = [f.placement.translation for f in self.model.frames if f.parentJoint == last]
+        offset = max(offsets, key=np.linalg.norm, default=np.zeros(3))
+        if np.linalg.norm(offset) < 1e-9:
+            offset = 2.0 * np.array(self.model.inertias[last].lever)
+        return last, np.array(offset, dtype=float)
+
+    def link_points(self, theta: np.ndarray) -> tuple[np.ndarray, list[tuple[int, int]]]:
+        """World positions of every joint and of the end effector, with the segments joining them.
+
+        Returns:
+            ``(points, segments)``: points (njoints + 1, 3), the world origin first and the end
+            effector last; segments as index pairs (parent, child) of the links.
+        """
+        q = self.configuration(np.asarray(theta, float))
+        pin.forwardKinematics(self.model, self.data, q)
+        points = [np.array(self.data.oMi[j].translation) for j in range(self.model.njoints)]
+        # links between joints; the placement of the first joint in the world is not a link
+        segments = [(int(self.model.parents[j]), j) for j in range(1, self.model.njoints) if self.model.parents[j] > 0]
+        joint, offset = self.end_effector()
+        points.append(np.array(self.data.oMi[joint].act(offset)))
+        segments.append((joint, len(points) - 1))
+        return np.array(points), segments
+
     def check_inertia(self, x: np.ndarray) -> None:
         """Refuse a robot whose passive-joint inertia M_bb is singular at state x."""
         theta, _ = self.split(np.asarray(x, dtype=float))

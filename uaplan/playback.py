@@ -1,0 +1,163 @@
+"""Seeing the robot move: meshcat playback and a self-contained HTML animation.
+
+The robot is drawn from the URDF's visual geometry through Pinocchio's meshcat visualizer; the goal
+posture is shown as a faded ghost.  Needs the ``meshcat`` package (a dependency) and starts its
+local server on 127.0.0.1.
+"""
+
+from __future__ import annotations
+
+import os
+import time
+
+import numpy as np
+import pinocchio as pin
+
+from .errors import ModelError
+from .problem import Problem
+from .robot import resolve_urdf
+
+#: Frame rate of the animation [1/s].
+FRAME_RATE = 30
+#: Opacity of the goal ghost.
+GHOST_ALPHA = 0.25
+
+
+def _visualizers(problem: Problem, urdf: str, viewer):
+    from pinocchio.visualize import MeshcatVisualizer
+
+    path = resolve_urdf(urdf)
+    package_dirs = []
+    try:
+        import example_robot_data
+
+        # meshes are package://example-robot-data/robots/...: the package root is share/
+        robots = example_robot_data.getModelPath("", True)
+        package_dirs.append(os.path.dirname(os.path.dirname(os.path.normpath(robots))))
+    except Exception:
+        pass
+    robot = problem.robot
+    try:
+        _, collision_model, visual_model = pin.buildModelsFromUrdf(path, package_dirs=package_dirs)
+    except Exception as e:
+        raise ModelError(f"visual geometry of {urdf!r} could not be loaded: {e}") from e
+    moving = MeshcatVisualizer(robot.model, collision_model, visual_model)
+    moving.initViewer(viewer=viewer)
+    moving.loadViewerModel("robot")
+    ghost_visual = visual_model.copy()
+    for geometry in ghost_visual.geometryObjects:
+        color = np.array(geometry.meshColor, dtype=float)
+        color[3] = GHOST_ALPHA
+        geometry.meshColor = color
+        geometry.overrideMaterial = True
+    ghost = MeshcatVisualizer(robot.model, collision_model.copy(), ghost_visual)
+    ghost.initViewer(viewer=viewer)
+    ghost.loadViewerModel("goal")
+    return moving, ghost
+
+
+def _frame_camera(viewer, problem: Problem, result) -> None:
+    """Aim the camera at the motion, looking across the plane the robot moves in most."""
+    robot = problem.robot
+    step = max(len(result.x) // 50, 1)
+    points = np.concatenate([robot.link_points(robot.split(x)[0])[0] for x in result.x[::step]])
+    low, high = points.min(axis=0), points.max(axis=0)
+    centre, spread = 0.5 * (low + high), high - low
+    normal = np.zeros(3)
+    normal[int(np.argmin(spread))] = -1.0 if np.argmin(spread) == 1 else 1.0
+    distance = 1.6 * max(spread.max(), 0.2)
+    eye = distance * normal + 0.15 * distance * np.array([0.0, 0.0, 1.0]) * (normal[2] == 0)
+    viewer["/Cameras/default"].set_transform(pin.SE3(np.eye(3), centre).homogeneous)
+    # meshcat's camera lives in a y-up frame: world (x, y, z) is (x, z, -y) there
+    viewer["/Cameras/default/rotated/<object>"].set_property("position", [eye[0], eye[2], -eye[1]])
+    viewer["/Axes"].set_property("visible", False)
+
+
+def _configurations(problem: Problem, result) -> tuple[np.ndarray, list[np.ndarray]]:
+    """Frame times and Pinocchio configurations of the motion, resampled at FRAME_RATE."""
+    robot = problem.robot
+    frames = max(int(round(problem.horizon * FRAME_RATE)), 1) + 1
+    times = np.linspace(0.0, problem.horizon, frames)
+    x = np.array([np.interp(times, result.t, result.x[:, i]) for i in range(result.x.shape[1])]).T
+    return times, [robot.configuration(robot.split(xi)[0]).copy() for xi in x]
+
+
+def _animation(moving, viewer, configurations):
+    from meshcat.animation import Animation
+
+    animation = Animation(default_framerate=FRAME_RATE)
+    for i, q in enumerate(configurations):
+        with animation.at_frame(viewer, i) as frame:
+            moving.viewer = frame  # pinocchio's display() writes the transforms into the frame
+            moving.display(q)
+    moving.viewer = viewer
+    return animation
+
+
+def _stop_server(viewer) -> None:
+    """End the meshcat server subprocess this module started."""
+    process = getattr(viewer.window, "server_proc", None)
+    if process is not None:
+        process.terminate()
+        process.wait(timeout=10)
+
+
+def play(problem: Problem, result, urdf: str, loops: int | None = None, open_browser: bool = False) -> str:
+    """Play the motion in meshcat in real time, looping, with the goal posture as a ghost.
+
+    Args:
+        problem: The planned problem.
+        result: A :class:`~uaplan.result.PlanResult` or :class:`~uaplan.result.SavedResult`.
+        urdf: The URDF (path or ``example-robot-data:NAME``) whose visual geometry is drawn.
+        loops: Number of times to play the motion; ``None`` loops until interrupted.
+        open_browser: Open the viewer in a browser.
+
+    Returns:
+        The viewer URL.
+    """
+    import meshcat
+
+    viewer = meshcat.Visualizer()
+    moving, ghost = _visualizers(problem, urdf, viewer)
+    ghost.display(problem.robot.configuration(problem.robot.split(problem.goal)[0]).copy())
+    _frame_camera(viewer, problem, result)
+    times, configurations = _configurations(problem, result)
+    url = viewer.url()
+    print(f"meshcat viewer: {url}", flush=True)
+    if open_browser:
+        viewer.open()
+    played = 0
+    while loops is None or played < loops:
+        start = time.perf_counter()
+        for t, q in zip(times, configurations):
+            moving.display(q)
+            delay = t - (time.perf_counter() - start)
+            if delay > 0:
+                time.sleep(delay)
+        played += 1
+        time.sleep(0.5)
+    return url
+
+
+def export_html(problem: Problem, result, urdf: str, path: str) -> str:
+    """Write a single self-contained HTML file that plays the motion offline, looping.
+
+    The scene and the animation are recorded by a local meshcat server and packed, with meshcat's
+    JavaScript, into one page (meshcat's static HTML export).
+    """
+    import meshcat
+
+    viewer = meshcat.Visualizer()
+    try:
+        moving, ghost = _visualizers(problem, urdf, viewer)
+        ghost.display(problem.robot.configuration(problem.robot.split(problem.goal)[0]).copy())
+        _frame_camera(viewer, problem, result)
+        _, configurations = _configurations(problem, result)
+        moving.display(configurations[0])
+        viewer.set_animation(_animation(moving, viewer, configurations), play=True, repetitions=1_000_000)
+        html = viewer.static_html()
+    finally:
+        _stop_server(viewer)
+    with open(path, "w", encoding="utf-8") as f:
+        f.write(html)
+    return path

@@ -1,0 +1,171 @@
+"""Figures of a plan, like the paper's figs. 3-10: bounded states, all states, controls and
+torques, convergence, and the task-space path with the robot's posture at regular times.
+
+Needs matplotlib; figures are written with the non-interactive Agg backend.
+"""
+
+from __future__ import annotations
+
+import os
+from typing import Sequence
+
+import numpy as np
+
+from .problem import Problem
+
+#: Postures drawn along the path: every T / POSTURES (the paper: PR-bar every 0.2 of T = 1,
+#: RR-bar every 0.4 of T = 2).
+POSTURES = 5
+
+
+def _pyplot():
+    try:
+        import matplotlib
+
+        matplotlib.use("Agg")
+        import matplotlib.pyplot as plt
+    except ImportError as e:  # pragma: no cover - matplotlib is a dependency
+        raise ImportError("plots need matplotlib: pip install matplotlib") from e
+    return plt
+
+
+def _save(fig, out_dir: str, name: str) -> str:
+    path = os.path.join(out_dir, name)
+    fig.savefig(path, dpi=120, bbox_inches="tight")
+    _pyplot().close(fig)
+    return path
+
+
+def plot_bounds(problem: Problem, result, out_dir: str) -> str | None:
+    """Each bounded state against time with its limits dotted (figs. 3 and 7)."""
+    if not problem.bounds:
+        return None
+    plt = _pyplot()
+    fig, axes = plt.subplots(len(problem.bounds), 1, figsize=(7, 2.6 * len(problem.bounds)), squeeze=False)
+    for ax, bound in zip(axes[:, 0], problem.bounds):
+        ax.plot(result.t, result.x[:, bound.index], color="C0", label=bound.label)
+        for limit in (bound.lower, bound.upper):
+            if np.isfinite(limit):
+                ax.axhline(limit, color="k", linestyle=":", linewidth=1.2)
+        ax.set_ylabel(bound.label)
+        ax.grid(alpha=0.3)
+    axes[-1, 0].set_xlabel("t [s]")
+    axes[0, 0].set_title("bounded states (limits dotted)")
+    return _save(fig, out_dir, "bounds.png")
+
+
+def plot_states(problem: Problem, result, out_dir: str) -> str:
+    """Every state component against time, with bounds dotted where there are any."""
+    plt = _pyplot()
+    labels = problem.robot.state_labels
+    n = len(labels)
+    cols = 2
+    rows = (n + 1) // cols
+    fig, axes = plt.subplots(rows, cols, figsize=(10, 2.3 * rows), squeeze=False, sharex=True)
+    for i, label in enumerate(labels):
+        ax = axes.flat[i]
+        ax.plot(result.t, result.x[:, i], color="C0")
+        ax.plot(result.t[[0, -1]], [problem.start[i], problem.goal[i]], "o", color="C3", markersize=4)
+        for bound in problem.bounds:
+            if bound.index == i:
+                for limit in (bound.lower, bound.upper):
+                    if np.isfinite(limit):
+                        ax.axhline(limit, color="k", linestyle=":", linewidth=1.2)
+        ax.set_ylabel(label, fontsize=8)
+        ax.grid(alpha=0.3)
+    for ax in axes.flat[n:]:
+        ax.set_visible(False)
+    for ax in axes[-1]:
+        ax.set_xlabel("t [s]")
+    fig.suptitle("states x = (q_a, dq_a, q_b, dq_b); start and goal marked")
+    return _save(fig, out_dir, "states.png")
+
+
+def plot_controls(problem: Problem, result, out_dir: str) -> str:
+    """The control u(t) (active accelerations) and the torque tau(t) of the feedback law (3)."""
+    plt = _pyplot()
+    fig, (top, bottom) = plt.subplots(2, 1, figsize=(7, 5.5), sharex=True)
+    for k, joint in enumerate(problem.robot.active_joints):
+        top.plot(result.t, result.u[:, k], label=joint.name)
+        bottom.plot(result.t, result.tau[:, k], label=joint.name)
+    top.set_ylabel("u = active acceleration")
+    bottom.set_ylabel("tau (force / torque)")
+    bottom.set_xlabel("t [s]")
+    for ax in (top, bottom):
+        ax.grid(alpha=0.3)
+        ax.legend(fontsize=8)
+    top.set_title("control u(t) and actuator torque tau(t)")
+    return _save(fig, out_dir, "controls.png")
+
+
+def plot_convergence(problem: Problem, result, out_dir: str) -> str:
+    """||e|| per iteration on a log scale (figs. 6 and 10)."""
+    plt = _pyplot()
+    fig, ax = plt.subplots(figsize=(7, 3.5))
+    norms = np.asarray(result.error_norms)
+    ax.semilogy(np.arange(norms.size), norms, marker=".", color="C0")
+    ax.axhline(problem.settings.tolerance, color="k", linestyle=":", linewidth=1.2, label="tolerance")
+    ax.set_xlabel("iteration")
+    ax.set_ylabel("||e||")
+    ax.set_title("convergence of the imbalanced Jacobian iteration")
+    ax.grid(alpha=0.3, which="both")
+    ax.legend(fontsize=8)
+    return _save(fig, out_dir, "convergence.png")
+
+
+def _plane(points: np.ndarray) -> tuple[int, int]:
+    """The two world axes along which the robot moves most."""
+    spread = points.reshape(-1, 3).max(axis=0) - points.reshape(-1, 3).min(axis=0)
+    first, second = sorted(np.argsort(spread)[-2:])
+    return int(first), int(second)
+
+
+def plot_path(problem: Problem, result, out_dir: str, postures: int = POSTURES) -> str:
+    """Task-space path of the end of the last link, with the posture drawn every T / postures
+    (figs. 4 and 8)."""
+    plt = _pyplot()
+    robot = problem.robot
+    frames = [robot.link_points(robot.split(x)[0]) for x in result.x]
+    points = np.array([p for p, _ in frames])
+    segments = frames[0][1]
+    a, b = _plane(points)
+    axis_names = "xyz"
+    fig, ax = plt.subplots(figsize=(7, 6))
+    ax.plot(points[:, -1, a], points[:, -1, b], color="C0", label="end of last link")
+    times = np.linspace(0.0, problem.horizon, postures + 1)
+    indices = np.unique(np.searchsorted(result.t, times - 1e-12).clip(0, len(result.t) - 1))
+    shades = plt.cm.viridis(np.linspace(0.0, 0.9, len(indices)))
+    for shade, k in zip(shades, indices):
+        p = points[k]
+        for parent, child in segments:
+            ax.plot(p[[parent, child], a], p[[parent, child], b], color=shade, linewidth=2.5, alpha=0.8)
+        ax.plot(p[1:-1, a], p[1:-1, b], "o", color="k", markersize=3)
+        ax.annotate(f"{result.t[k]:.1f}", p[-1, [a, b]], fontsize=7, color=shade)
+    goal_points, _ = robot.link_points(robot.split(problem.goal)[0])
+    for parent, child in segments:
+        ax.plot(goal_points[[parent, child], a], goal_points[[parent, child], b], color="C3", linestyle="--", linewidth=1)
+    ax.plot([], [], color="C3", linestyle="--", label="goal posture")
+    ax.set_xlabel(f"{axis_names[a]} [m]")
+    ax.set_ylabel(f"{axis_names[b]} [m]")
+    ax.set_aspect("equal", adjustable="datalim")
+    ax.grid(alpha=0.3)
+    ax.legend(fontsize=8)
+    ax.set_title(f"task-space path, posture every {problem.horizon / postures:g} s")
+    return _save(fig, out_dir, "path.png")
+
+
+def plot_result(problem: Problem, result, out_dir: str) -> list[str]:
+    """Write every figure of a plan into ``out_dir`` (created if needed); returns their paths.
+
+    ``result`` is a :class:`~uaplan.result.PlanResult` or one read back with
+    :func:`~uaplan.result.load_result`.
+    """
+    os.makedirs(out_dir, exist_ok=True)
+    paths: Sequence[str | None] = [
+        plot_bounds(problem, result, out_dir),
+        plot_states(problem, result, out_dir),
+        plot_controls(problem, result, out_dir),
+        plot_convergence(problem, result, out_dir),
+        plot_path(problem, result, out_dir),
+    ]
+    return [p for p in paths if p is not None]
