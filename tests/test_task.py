@@ -10,6 +10,7 @@ import yaml
 
 from uaplan import TaskError, load_task
 from conftest import EXAMPLES, URDF
+from uaplan.cli import main
 from uaplan.task import parse_number
 
 BASE = {
@@ -90,7 +91,7 @@ ERRORS = {
 
 
 @pytest.mark.parametrize("case", ERRORS)
-def test_bad_task_names_file_key_and_value(case, tmp_path):
+def test_bad_task_names_file_key_and_value(case, tmp_path, capsys):
     change, key, fragment = ERRORS[case]
     path = write(tmp_path, modified(change))
     with pytest.raises(TaskError) as info:
@@ -99,6 +100,12 @@ def test_bad_task_names_file_key_and_value(case, tmp_path):
     assert message.startswith(path), message
     assert info.value.key == key, message
     assert fragment in message, message
+    # the command line: exit status 2, the same message, no traceback, nothing written
+    out = tmp_path / "result.npz"
+    assert main(["solve", path, "--output", str(out), "--plot", str(tmp_path / "figs")]) == 2
+    err = capsys.readouterr().err
+    assert message in err and "Traceback" not in err
+    assert sorted(os.listdir(tmp_path)) == ["task.yaml"]
 
 
 def test_unparsable_urdf_and_yaml(tmp_path):

@@ -8,6 +8,8 @@ state bounds as an extra state driven by a smooth plus function, and the iterati
     >>> task = uaplan.load_task("examples/pr_friction.yaml")
     >>> result = uaplan.plan(task.problem)
     >>> result.success, result.verification.terminal_error
+    >>> uaplan.plot_result(task.problem, result, "figures")
+    >>> uaplan.export_html(task.problem, result, task.urdf, "motion.html")
 """
 
 __version__ = "0.1.0"
@@ -19,7 +21,9 @@ from .end_point_map import EndPointMap, Trajectory
 from .errors import ModelError, TaskError, UaplanError
 from .planner import ImbalancedJacobianPlanner, Iteration, plan
 from .problem import Problem, SolverSettings
-from .result import PlanResult, Status
+from .playback import export_html, play
+from .plots import plot_result
+from .result import PlanResult, SavedResult, Status, load_result
 from .robot import Joint, Robot
 from .task import Task, load_task, task_from_mapping
 from .verification import BoundReport, Verification, verify
@@ -39,6 +43,7 @@ __all__ = [
     "PlanResult",
     "Problem",
     "Robot",
+    "SavedResult",
     "SolverSettings",
     "Status",
     "Task",
@@ -47,8 +52,12 @@ __all__ = [
     "UaplanError",
     "Verification",
     "__version__",
+    "export_html",
+    "load_result",
     "load_task",
     "plan",
+    "play",
+    "plot_result",
     "smooth_plus",
     "task_from_mapping",
     "verify",

@@ -1,7 +1,7 @@
 """Command line.
 
     uaplan check TASK.yaml                        validate a task and its model, no planning
-    uaplan solve TASK.yaml --output result.npz    plan (--plot DIR, --play, --quiet)
+    uaplan solve TASK.yaml --output result.npz    plan (--plot DIR, --html FILE, --play, --quiet)
     uaplan plot  TASK.yaml result.npz --out DIR   figures of a plan
     uaplan play  TASK.yaml result.npz             meshcat playback (--html motion.html: offline page)
 
@@ -48,6 +48,7 @@ def get_argument_parser() -> argparse.ArgumentParser:
     solve.add_argument("task", help="YAML task file")
     solve.add_argument("--output", "-o", help="write the result to this .npz file")
     solve.add_argument("--plot", metavar="DIR", help="also write the figures into DIR")
+    solve.add_argument("--html", metavar="FILE", help="also write a self-contained HTML animation")
     solve.add_argument("--play", action="store_true", help="play the motion in meshcat afterwards")
     solve.add_argument("--quiet", "-q", action="store_true", help="print only the closing summary")
     solve.set_defaults(run=solve_command)
@@ -169,8 +170,9 @@ def check_command(args: argparse.Namespace) -> int:
 
 
 def solve_command(args: argparse.Namespace) -> int:
-    if args.output is not None:
-        _check_output_directory("--output", args.output)
+    for option in ("output", "html"):
+        if getattr(args, option) is not None:
+            _check_output_directory(f"--{option}", getattr(args, option))
     task = load_task(args.task)
     problem = task.problem
     progress = None
@@ -189,6 +191,10 @@ def solve_command(args: argparse.Namespace) -> int:
 
         for path in plot_result(problem, result, args.plot):
             print(f"figure written to {path}")
+    if args.html is not None:
+        from .playback import export_html
+
+        print(f"animation written to {export_html(problem, result, task.urdf, args.html)}")
     if args.play:
         from .playback import play
 

@@ -7,6 +7,8 @@ local server on 127.0.0.1.
 
 from __future__ import annotations
 
+import contextlib
+import io
 import os
 import time
 
@@ -23,6 +25,14 @@ FRAME_RATE = 30
 GHOST_ALPHA = 0.25
 
 
+def _viewer():
+    """A meshcat viewer with its own local server (its banner is not printed: callers print the URL)."""
+    import meshcat
+
+    with contextlib.redirect_stdout(io.StringIO()):
+        return meshcat.Visualizer()
+
+
 def _visualizers(problem: Problem, urdf: str, viewer):
     from pinocchio.visualize import MeshcatVisualizer
 
@@ -32,7 +42,7 @@ def _visualizers(problem: Problem, urdf: str, viewer):
         import example_robot_data
 
         # meshes are package://example-robot-data/robots/...: the package root is share/
-        robots = example_robot_data.getModelPath("", True)
+        robots = example_robot_data.getModelPath("")
         package_dirs.append(os.path.dirname(os.path.dirname(os.path.normpath(robots))))
     except Exception:
         pass
@@ -115,9 +125,7 @@ def play(problem: Problem, result, urdf: str, loops: int | None = None, open_bro
     Returns:
         The viewer URL.
     """
-    import meshcat
-
-    viewer = meshcat.Visualizer()
+    viewer = _viewer()
     moving, ghost = _visualizers(problem, urdf, viewer)
     ghost.display(problem.robot.configuration(problem.robot.split(problem.goal)[0]).copy())
     _frame_camera(viewer, problem, result)
@@ -145,9 +153,7 @@ def export_html(problem: Problem, result, urdf: str, path: str) -> str:
     The scene and the animation are recorded by a local meshcat server and packed, with meshcat's
     JavaScript, into one page (meshcat's static HTML export).
     """
-    import meshcat
-
-    viewer = meshcat.Visualizer()
+    viewer = _viewer()
     try:
         moving, ghost = _visualizers(problem, urdf, viewer)
         ghost.display(problem.robot.configuration(problem.robot.split(problem.goal)[0]).copy())
