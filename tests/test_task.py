@@ -75,6 +75,9 @@ ERRORS = {
     "bad quantity": (lambda d: d["bounds"][0].update(quantity="speed"), "bounds[0].quantity", "'speed'"),
     "lower >= upper": (lambda d: d["bounds"][0].update(lower=0.7), "bounds[0].lower", "0.7"),
     "start outside bound": (lambda d: d["start"].update(cart=[0.9, 0]), "bounds[0]", "start value cart.position = 0.9"),
+    "goal outside bound": (lambda d: d["goal"].update(cart=[-0.7, 0]), "bounds[0]", "goal value cart.position = -0.7"),
+    "non-positive beta": (lambda d: d["solver"].update(beta=-100), "solver.beta", "-100"),
+    "wrong type": (lambda d: d.update(bounds={"joint": "cart"}), "bounds", "must be a list"),
     "non-positive horizon": (lambda d: d.update(horizon=0), "horizon", "must be > 0"),
     "non-positive steps": (lambda d: d["solver"].update(steps=-5), "solver.steps", "positive integer"),
     "non-positive gamma": (lambda d: d["solver"].update(gamma=0), "solver.gamma", "must be > 0"),
@@ -108,12 +111,18 @@ def test_bad_task_names_file_key_and_value(case, tmp_path, capsys):
     assert sorted(os.listdir(tmp_path)) == ["task.yaml"]
 
 
-def test_unparsable_urdf_and_yaml(tmp_path):
+def test_unparsable_urdf_and_yaml(tmp_path, capsys):
     broken = tmp_path / "broken.urdf"
     broken.write_text("<robot name='x'><link name='a'></robot>")
+    task = write(tmp_path, modified(lambda d: d["robot"].update(urdf=str(broken))))
     with pytest.raises(TaskError, match="robot.urdf"):
-        load_task(write(tmp_path, modified(lambda d: d["robot"].update(urdf=str(broken)))))
+        load_task(task)
     bad = tmp_path / "bad.yaml"
     bad.write_text("robot: [unclosed\n")
     with pytest.raises(TaskError, match="not valid YAML"):
         load_task(str(bad))
+    for path, fragment in ((task, "could not be parsed"), (str(bad), "not valid YAML")):
+        assert main(["solve", path, "--output", str(tmp_path / "r.npz")]) == 2
+        err = capsys.readouterr().err
+        assert path in err and fragment in err and "Traceback" not in err
+    assert sorted(os.listdir(tmp_path)) == ["bad.yaml", "broken.urdf", "task.yaml"]
