@@ -1,0 +1,222 @@
+"""uaplan against the trajectory optimizers a user would pick instead, on the same tasks.
+
+    pip install ".[bench]"
+    python benchmarks/peers.py [--repeats 5] [--cases pr_frictionless,rr_friction]
+
+Every tool's answer is judged by one shared checker: the control it returns is applied to the same
+Pinocchio model (uaplan's control system, PFL of M and N) and re-simulated with scipy's DOP853 at
+tight tolerances, interval by interval for piecewise-constant controls; verified means terminal
+error < 1e-6 and every bound held.  Peers:
+
+* CasADi + IPOPT, direct multiple shooting, N = 100 intervals with 4 RK4 sub-steps each,
+  piecewise-constant u, dynamics written symbolically from the paper's closed forms (Sec. 4),
+  hard terminal equality, state bounds on the shooting nodes, minimum integral of u^2.
+
+Crocoddyl FDDP is not run here: its 3.2.1 wheel silently drops gravity beside pin 4.1.0, which
+uaplan uses; see benchmarks/README.md.
+"""
+
+from __future__ import annotations
+
+import argparse
+import math
+import os
+import statistics
+import time
+from dataclasses import dataclass
+from typing import Callable
+
+import numpy as np
+from scipy.integrate import solve_ivp
+
+import uaplan
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+ROOT = os.path.dirname(HERE)
+EXAMPLES = os.path.join(ROOT, "examples")
+VERIFIED = 1e-6
+
+
+@dataclass
+class Case:
+    name: str
+    task: str
+    bound_override: tuple[float, float] | None = None  # binding variant: tighter bound
+
+
+CASES = [
+    Case("pr_frictionless", "pr_frictionless.yaml"),
+    Case("pr_friction", "pr_friction.yaml"),
+    Case("rr_frictionless", "rr_frictionless.yaml"),
+    Case("rr_friction", "rr_friction.yaml"),
+    Case("pr_friction_binding", "pr_friction.yaml", (-0.35, 0.35)),
+    Case("rr_frictionless_binding", "rr_frictionless.yaml", (-3.0, 3.0)),
+]
+
+
+def load_problem(case: Case) -> uaplan.Problem:
+    problem = uaplan.load_task(os.path.join(EXAMPLES, case.task)).problem
+    if case.bound_override is not None:
+        (bound,) = problem.bounds
+        tight = uaplan.Bound(bound.index, *case.bound_override, bound.label)
+        problem = uaplan.Problem(problem.robot, problem.start, problem.goal, problem.basis, [tight],
+                                 problem.initial, problem.settings)
+    return problem
+
+
+# ---- the shared checker --------------------------------------------------------------------------
+@dataclass
+class Check:
+    verified: bool
+    terminal_error: float
+    worst_bound: str
+
+
+def check(problem: uaplan.Problem, control: Callable[[float], np.ndarray], breakpoints: np.ndarray) -> Check:
+    """Dense re-simulation of a control on the task's own model, interval by interval."""
+    system = problem.system
+    x = np.array(problem.start, dtype=float)
+    samples = []
+    for a, b in zip(breakpoints[:-1], breakpoints[1:]):
+        mid = 0.5 * (a + b)
+        sol = solve_ivp(lambda t, y: system.dynamics(y, control(t if a < t < b else mid)), (a, b), x,
+                        method="DOP853", rtol=1e-11, atol=1e-12, dense_output=True)
+        if not sol.success or not np.all(np.isfinite(sol.y[:, -1])):
+            return Check(False, math.inf, "diverged")
+        samples.append(sol.sol(np.linspace(a, b, 50)).T)
+        x = sol.y[:, -1]
+    path = np.concatenate(samples)
+    error = float(np.linalg.norm(x - problem.goal))
+    held, worst = True, []
+    for bound in problem.bounds:
+        values = path[:, bound.index]
+        held &= bool(values.min() >= bound.lower and values.max() <= bound.upper)
+        worst.append(f"{bound.label} [{values.min():.3f}, {values.max():.3f}]")
+    return Check(held and error < VERIFIED, error, "; ".join(worst))
+
+
+# ---- uaplan --------------------------------------------------------------------------------------
+def run_uaplan(case: Case):
+    started = time.perf_counter()
+    problem = load_problem(case)
+    build = time.perf_counter() - started
+    started = time.perf_counter()
+    result = uaplan.plan(problem)
+    solve = time.perf_counter() - started
+    coefficients = result.lam.reshape(problem.robot.m, problem.basis.n_functions)
+
+    def control(t):
+        return coefficients @ problem.basis.values(t)
+
+    return build, solve, result.iterations, check(problem, control, np.linspace(0.0, problem.horizon, 21))
+
+
+# ---- CasADi + IPOPT ------------------------------------------------------------------------------
+def _closed_form(case: Case, problem: uaplan.Problem):
+    """f + G u of the paper's Sec. 4, symbolically; friction from the task's model."""
+    import casadi as ca
+
+    robot = problem.robot
+    eps = float(robot.damping_b[0])
+    x, u = ca.SX.sym("x", 4), ca.SX.sym("u")
+    if case.task.startswith("pr"):
+        g, l2, m2 = 9.81, 0.2, 0.1
+        ddq2 = -g / l2 * ca.cos(x[2]) - eps * x[3] / (l2**2 * m2) + ca.sin(x[2]) / l2 * u
+    else:
+        l1, l2, m2 = 0.5, 0.5, 0.5
+        ddq2 = (-3 * l1 * x[1] ** 2 * ca.sin(x[2]) / (2 * l2) - 3 * eps * x[3] / (l2**2 * m2)
+                - (3 * l1 * ca.cos(x[2]) + 2 * l2) / (2 * l2) * u)
+    return ca.Function("f", [x, u], [ca.vertcat(x[1], u, x[3], ddq2)])
+
+
+def run_casadi(case: Case, intervals: int = 100, substeps: int = 4):
+    import casadi as ca
+
+    started = time.perf_counter()
+    problem = load_problem(case)
+    f = _closed_form(case, problem)
+    T = problem.horizon
+    h = T / intervals / substeps
+    xs, us = ca.SX.sym("x", 4), ca.SX.sym("u")
+    y = xs
+    for _ in range(substeps):
+        k1 = f(y, us)
+        k2 = f(y + h / 2 * k1, us)
+        k3 = f(y + h / 2 * k2, us)
+        k4 = f(y + h * k3, us)
+        y = y + h / 6 * (k1 + 2 * k2 + 2 * k3 + k4)
+    step = ca.Function("step", [xs, us], [y])
+    X = ca.SX.sym("X", 4, intervals + 1)
+    U = ca.SX.sym("U", intervals)
+    constraints = [X[:, 0] - problem.start]
+    for k in range(intervals):
+        constraints.append(step(X[:, k], U[k]) - X[:, k + 1])
+    constraints.append(X[:, intervals] - problem.goal)
+    objective = ca.sumsqr(U) * (T / intervals)
+    variables = ca.vertcat(ca.vec(X), U)
+    lower = -np.inf * np.ones(variables.shape[0])
+    upper = np.inf * np.ones(variables.shape[0])
+    for bound in problem.bounds:
+        for k in range(intervals + 1):
+            lower[4 * k + bound.index] = bound.lower
+            upper[4 * k + bound.index] = bound.upper
+    solver = ca.nlpsol("solver", "ipopt", {"x": variables, "f": objective, "g": ca.vertcat(*constraints)},
+                       {"ipopt.print_level": 0, "print_time": False, "ipopt.tol": 1e-10})
+    guess = np.concatenate([np.linspace(problem.start, problem.goal, intervals + 1).ravel(), np.zeros(intervals)])
+    build = time.perf_counter() - started
+    started = time.perf_counter()
+    solution = solver(x0=guess, lbx=lower, ubx=upper, lbg=0, ubg=0)
+    solve = time.perf_counter() - started
+    iterations = int(solver.stats()["iter_count"])
+    controls = np.array(solution["x"][-intervals:]).ravel()
+    grid = np.linspace(0.0, T, intervals + 1)
+
+    def control(t):
+        return np.array([controls[min(int(t / T * intervals), intervals - 1)]])
+
+    return build, solve, iterations, check(problem, control, grid)
+
+
+# ---- the table -----------------------------------------------------------------------------------
+def measure(runner, case: Case, repeats: int):
+    times, last = [], None
+    for _ in range(repeats):
+        last = runner(case)
+        times.append(last[1])
+    build, _, iterations, result = last
+    return {"build": build, "median": statistics.median(times), "min": min(times),
+            "iterations": iterations, "check": result}
+
+
+def main() -> None:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--repeats", type=int, default=5)
+    parser.add_argument("--cases", default=",".join(c.name for c in CASES))
+    args = parser.parse_args()
+    chosen = [c for c in CASES if c.name in args.cases.split(",")]
+    tools = {"uaplan": run_uaplan}
+    try:
+        import casadi  # noqa: F401
+
+        tools["casadi+ipopt"] = run_casadi
+    except ImportError:
+        print("casadi not installed (pip install '.[bench]'): CasADi peer skipped")
+    header = (f"{'tool':14s} {'case':24s} {'verified':8s} {'iter':>5s} {'median [s]':>10s} {'min [s]':>8s} "
+              f"{'build [s]':>9s} {'terminal error':>14s}  worst bound")
+    print(header)
+    print("-" * len(header))
+    for case in chosen:
+        rows = {name: measure(runner, case, args.repeats) for name, runner in tools.items()}
+        for name, row in rows.items():
+            c = row["check"]
+            print(f"{name:14s} {case.name:24s} {'yes' if c.verified else 'no':8s} {row['iterations']:5d} "
+                  f"{row['median']:10.3f} {row['min']:8.3f} {row['build']:9.3f} {c.terminal_error:14.2e}  {c.worst_bound}",
+                  flush=True)
+        mine = rows["uaplan"]["median"]
+        for name, row in rows.items():
+            if name != "uaplan":
+                print(f"{'':14s} {case.name:24s} uaplan / {name}: {mine / row['median']:.1f}x the time")
+
+
+if __name__ == "__main__":
+    main()
