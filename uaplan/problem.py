@@ -121,11 +121,11 @@ class Problem:
             lam = np.zeros(s)
             lam[:: self.basis.n_functions] = 1.0
         else:
-            lam = np.asarray(self.initial, dtype=float).ravel()
+            lam = np.array(self.initial, dtype=float).ravel()
             if lam.shape != (s,):
                 raise TaskError(
                     "control.initial",
-                    list(np.asarray(self.initial).ravel()),
+                    [float(v) for v in lam],
                     f"must have {s} entries ({self.basis.n_functions} per active joint x {self.robot.m} "
                     f"active joint(s)), got {lam.size}",
                 )

@@ -261,16 +261,9 @@ def _control(robot: Robot, spec: Any, horizon: float) -> tuple[ControlBasis, np.
     basis = BASES[name](harmonics, horizon)
     initial = spec.get("initial")
     if initial is not None:
-        s = basis.parameter_size(robot.m)
+        # its length is checked by the Problem, against the basis and the active joints
         if not isinstance(initial, list):
-            raise TaskError("control.initial", initial, f"must be a list of {s} numbers")
-        if len(initial) != s:
-            raise TaskError(
-                "control.initial",
-                initial,
-                f"must have {s} entries ({basis.n_functions} per active joint x {robot.m} active joint(s)), "
-                f"got {len(initial)}",
-            )
+            raise TaskError("control.initial", initial, f"must be a list of {basis.parameter_size(robot.m)} numbers")
         initial = np.array([parse_number(v, f"control.initial[{i}]") for i, v in enumerate(initial)])
     return basis, initial
 
