@@ -6,12 +6,13 @@ import pytest
 from uaplan import Bound, ControlSystem, EndPointMap, FourierBasis, Penalty, Problem, verify
 from conftest import DATA, finite_difference, pr_robot, rr_robot
 from uaplan import Robot
+from uaplan.integrators import INTEGRATORS, RK4
 
 
-def _map(robot, x0, bounds, steps=150, harmonics=3, horizon=1.0, beta=100.0):
+def _map(robot, x0, bounds, steps=150, harmonics=3, horizon=1.0, beta=100.0, integrator=RK4):
     return EndPointMap(
         ControlSystem(robot), FourierBasis(harmonics, horizon), np.asarray(x0, float), steps,
-        Penalty(bounds, beta, robot.state_dim),
+        Penalty(bounds, beta, robot.state_dim), integrator,
     )
 
 
@@ -23,10 +24,11 @@ CASES = {
 }
 
 
+@pytest.mark.parametrize("integrator", ["rk4", "rk8"])
 @pytest.mark.parametrize("name", CASES)
-def test_jacobian_is_derivative_of_discrete_map(name, rng):
+def test_jacobian_is_derivative_of_discrete_map(name, integrator, rng):
     robot, x0, bounds = CASES[name]
-    end_point_map = _map(robot, x0, bounds)
+    end_point_map = _map(robot, x0, bounds, integrator=INTEGRATORS[integrator])
     lam = rng.normal(scale=0.7, size=end_point_map.parameter_size)
     traj = end_point_map(lam, jacobian=True)
     assert traj.penalty > 1e-4, "the test needs an active penalty"
@@ -41,6 +43,16 @@ def test_jacobian_is_derivative_of_discrete_map(name, rng):
     forward = end_point_map(lam)
     np.testing.assert_allclose(traj.x, forward.x, atol=1e-13)
     assert traj.penalty == pytest.approx(forward.penalty, rel=1e-12)
+
+
+def test_rk8_needs_far_fewer_steps_than_rk4(rng):
+    robot = rr_robot(0.15)
+    problem = Problem(robot, [0, 0, np.pi / 4, 0], [0, 0, 0, 0], FourierBasis(4, 2.0))
+    lam = rng.normal(scale=0.5, size=problem.parameter_size)
+    dense = verify(problem, lam).x[-1]
+    rk8 = problem.with_settings(integrator="rk8", steps=60).end_point_map()(lam)
+    rk4 = problem.with_settings(steps=60).end_point_map()(lam)
+    assert np.abs(rk8.final_state - dense).max() < 1e-7 < np.abs(rk4.final_state - dense).max()
 
 
 def test_rk4_end_point_agrees_with_dense_resimulation(rng):

@@ -77,6 +77,7 @@ ERRORS = {
     "start outside bound": (lambda d: d["start"].update(cart=[0.9, 0]), "bounds[0]", "start value cart.position = 0.9"),
     "goal outside bound": (lambda d: d["goal"].update(cart=[-0.7, 0]), "bounds[0]", "goal value cart.position = -0.7"),
     "non-positive beta": (lambda d: d["solver"].update(beta=-100), "solver.beta", "-100"),
+    "unknown integrator": (lambda d: d["solver"].update(integrator="euler"), "solver.integrator", "rk4, rk6, rk8"),
     "wrong type": (lambda d: d.update(bounds={"joint": "cart"}), "bounds", "must be a list"),
     "non-positive horizon": (lambda d: d.update(horizon=0), "horizon", "must be > 0"),
     "non-positive steps": (lambda d: d["solver"].update(steps=-5), "solver.steps", "positive integer"),

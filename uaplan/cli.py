@@ -142,7 +142,7 @@ def describe(task: Task) -> str:
     else:
         lines.append("bounds: none")
     s = problem.settings
-    lines.append(f"solver: gamma {s.gamma:g}, tolerance {s.tolerance:g}, steps {s.steps}, beta {s.beta:g}, "
+    lines.append(f"solver: gamma {s.gamma:g}, tolerance {s.tolerance:g}, {s.integrator} x {s.steps} steps, beta {s.beta:g}, "
                  f"max_iterations {s.max_iterations}")
     return "\n".join(lines)
 

@@ -18,6 +18,7 @@ from .constraints import Bound, Penalty
 from .control_system import ControlSystem
 from .end_point_map import EndPointMap
 from .errors import TaskError
+from .integrators import INTEGRATORS
 from .robot import Robot
 
 
@@ -36,6 +37,8 @@ class SolverSettings:
         max_step: Largest step factor the step control may grow to (1 = full Gauss-Newton step).
         penalty_target: The penalty row asks only for the penalty above
             ``penalty_target * tolerance`` (the smooth plus function never vanishes).
+        integrator: Fixed-step scheme of the end-point map: ``rk4`` (the default), ``rk6`` or
+            ``rk8``; a higher order needs fewer steps for the same accuracy.
     """
 
     gamma: float = 0.5
@@ -46,6 +49,7 @@ class SolverSettings:
     regularization: float = 1e-6
     max_step: float = 1.0
     penalty_target: float = 0.5
+    integrator: str = "rk4"
 
     def __post_init__(self):
         def positive(name, integer=False):
@@ -72,6 +76,8 @@ class SolverSettings:
             raise TaskError("solver.gamma", self.gamma, f"must not exceed solver.max_step = {self.max_step}")
         if self.penalty_target >= 1:
             raise TaskError("solver.penalty_target", self.penalty_target, "must be in (0, 1)")
+        if self.integrator not in INTEGRATORS:
+            raise TaskError("solver.integrator", self.integrator, f"must be one of {', '.join(INTEGRATORS)}")
 
     def replace(self, **changes) -> "SolverSettings":
         """A copy with some settings changed."""
@@ -156,9 +162,10 @@ class Problem:
         return self.basis.parameter_size(self.robot.m)
 
     def end_point_map(self, steps: int | None = None) -> EndPointMap:
-        """The end-point map (7) of the regularized system (11) on ``steps`` RK4 steps."""
+        """The end-point map (7) of the regularized system (11) on ``steps`` steps."""
         return EndPointMap(
-            self.system, self.basis, self.start, steps or self.settings.steps, self.penalty
+            self.system, self.basis, self.start, steps or self.settings.steps, self.penalty,
+            INTEGRATORS[self.settings.integrator],
         )
 
     def with_settings(self, **changes) -> "Problem":

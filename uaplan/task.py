@@ -274,5 +274,8 @@ def _settings(spec: Any) -> SolverSettings:
     spec = _mapping(spec, "solver", SOLVER_KEYS)
     values = {}
     for name, value in spec.items():
-        values[name] = _positive(value, f"solver.{name}", integer=name in INTEGER_SOLVER_KEYS)
+        if name == "integrator":
+            values[name] = value  # checked against the known schemes by SolverSettings
+        else:
+            values[name] = _positive(value, f"solver.{name}", integer=name in INTEGER_SOLVER_KEYS)
     return SolverSettings(**values)
