@@ -16,8 +16,8 @@ binds.  The changes, and why each is there:
   accepted step doubles alpha, up to ``max_step`` (1 = full Gauss-Newton step), so the iteration
   ends with quadratic convergence.  gamma is a starting point, never a value to find by trial.
 * **Uphill escape.**  Where the error has a shallow local minimum (the RR-bar tasks), steps that
-  lower the error exist only at vanishing alpha.  After ``MONOTONE_REACH`` halvings without a
-  decrease, the first trial whose error stays below ``UPHILL_FACTOR`` times the best so far is
+  lower the error exist only at vanishing alpha.  Once halving has shrunk the trial step to
+  ``MONOTONE_REACH`` of its start without a decrease, the first trial whose error stays below ``UPHILL_FACTOR`` times the best so far is
   taken instead, as the plain iteration would, and alpha is halved for the next iteration.
 * **Penalty target.**  p(x, beta) never vanishes, so the penalty row asks only for the penalty
   above P*; asking for 0 would chase an unreachable floor.
