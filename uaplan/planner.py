@@ -17,8 +17,9 @@ binds.  The changes, and why each is there:
   ends with quadratic convergence.  gamma is a starting point, never a value to find by trial.
 * **Uphill escape.**  Where the error has a shallow local minimum (the RR-bar tasks), steps that
   lower the error exist only at vanishing alpha.  Once halving has shrunk the trial step to
-  ``MONOTONE_REACH`` of its start without a decrease, the first trial whose error stays below ``UPHILL_FACTOR`` times the best so far is
-  taken instead, as the plain iteration would, and alpha is halved for the next iteration.
+  ``MONOTONE_REACH`` of its start without a decrease, the first trial whose error stays below
+  ``UPHILL_FACTOR`` times the best so far is taken instead, as the plain iteration would, and
+  alpha is halved for the next iteration.
 * **Penalty target.**  p(x, beta) never vanishes, so the penalty row asks only for the penalty
   above P*; asking for 0 would chase an unreachable floor.
 * **Logarithmic penalty row.**  Inside the smooth plus function the penalty is exponential in the
