@@ -24,6 +24,7 @@ from .basis import ControlBasis
 from .constraints import Penalty
 from .control_system import ControlSystem
 from .integrators import RK4, ButcherTableau
+from .kernel import select as select_kernel
 
 
 class Trajectory(NamedTuple):
@@ -71,6 +72,8 @@ class EndPointMap:
         steps: Number of steps on [0, T].
         penalty: Bound penalty of (10) (may hold no bound).
         integrator: The Runge-Kutta scheme (default RK4).
+        kernel: ``auto`` (the compiled kernel when built), ``python`` (the reference loop below)
+            or ``compiled``.
     """
 
     def __init__(
@@ -81,6 +84,7 @@ class EndPointMap:
         steps: int,
         penalty: Penalty,
         integrator: ButcherTableau = RK4,
+        kernel: str = "auto",
     ):
         if isinstance(steps, bool) or not isinstance(steps, (int, np.integer)) or steps < 1:
             raise ValueError(f"steps must be a positive integer, got {steps!r}")
@@ -103,6 +107,8 @@ class EndPointMap:
         self._phi_grid = basis.values(self.t)
         self._couplings = integrator.couplings()
         self._weights = [float(w) for w in integrator.b]
+        self._compiled = select_kernel(system.robot, kernel)
+        self.kernel = "python" if self._compiled is None else "compiled"
 
     def controls(self, lam: np.ndarray) -> np.ndarray:
         """u at every stage time (steps, stages, m)."""
@@ -127,7 +133,22 @@ class EndPointMap:
         lam = np.asarray(lam, float)
         if lam.shape != (self.parameter_size,):
             raise ValueError(f"lambda must have length {self.parameter_size}, got shape {lam.shape}")
+        if self._compiled is not None:
+            return self._integrate_compiled(lam, jacobian)
         return self._integrate(lam, jacobian)
+
+    def _integrate_compiled(self, lam: np.ndarray, jacobian: bool) -> Trajectory:
+        m, nf = self.m, self.basis.n_functions
+        stages = self.integrator.stages
+        U = self.controls(lam).reshape(self.steps * stages, m)
+        penalty = self.penalty
+        X, S, pen, reg, dpen, dreg = self._compiled.integrate(
+            U, self._phi.reshape(self.steps * stages, nf), np.ascontiguousarray(self.integrator.a),
+            np.asarray(self.integrator.b), self.h, np.asarray(self.x0), [int(i) for i in penalty.index],
+            penalty.lower, penalty.upper, penalty.beta, jacobian,
+        )
+        u = self._phi_grid @ lam.reshape(m, nf).T
+        return Trajectory(self.t, X, u, float(pen), float(reg), S, dpen, dreg)
 
     # ----------------------------------------------------------------------------------------
     def _integrate(self, lam: np.ndarray, jacobian: bool) -> Trajectory:

@@ -19,6 +19,7 @@ from .control_system import ControlSystem
 from .end_point_map import EndPointMap
 from .errors import TaskError
 from .integrators import INTEGRATORS
+from .kernel import KERNELS, compiled_available
 from .robot import Robot
 
 
@@ -39,6 +40,8 @@ class SolverSettings:
             ``penalty_target * tolerance`` (the smooth plus function never vanishes).
         integrator: Fixed-step scheme of the end-point map: ``rk4`` (the default), ``rk6`` or
             ``rk8``; a higher order needs fewer steps for the same accuracy.
+        kernel: ``auto`` (the compiled kernel when it was built), ``python`` (the reference) or
+            ``compiled``.
     """
 
     gamma: float = 0.5
@@ -50,6 +53,7 @@ class SolverSettings:
     max_step: float = 1.0
     penalty_target: float = 0.5
     integrator: str = "rk4"
+    kernel: str = "auto"
 
     def __post_init__(self):
         def positive(name, integer=False):
@@ -76,6 +80,10 @@ class SolverSettings:
             raise TaskError("solver.gamma", self.gamma, f"must not exceed solver.max_step = {self.max_step}")
         if self.penalty_target >= 1:
             raise TaskError("solver.penalty_target", self.penalty_target, "must be in (0, 1)")
+        if self.kernel not in KERNELS:
+            raise TaskError("solver.kernel", self.kernel, f"must be one of {', '.join(KERNELS)}")
+        if self.kernel == "compiled" and not compiled_available():
+            raise TaskError("solver.kernel", self.kernel, "the compiled kernel was not built with this install")
         if self.integrator not in INTEGRATORS:
             raise TaskError("solver.integrator", self.integrator, f"must be one of {', '.join(INTEGRATORS)}")
 
@@ -165,7 +173,7 @@ class Problem:
         """The end-point map (7) of the regularized system (11) on ``steps`` steps."""
         return EndPointMap(
             self.system, self.basis, self.start, steps or self.settings.steps, self.penalty,
-            INTEGRATORS[self.settings.integrator],
+            INTEGRATORS[self.settings.integrator], self.settings.kernel,
         )
 
     def with_settings(self, **changes) -> "Problem":

@@ -274,7 +274,7 @@ def _settings(spec: Any) -> SolverSettings:
     spec = _mapping(spec, "solver", SOLVER_KEYS)
     values = {}
     for name, value in spec.items():
-        if name == "integrator":
+        if name in ("integrator", "kernel"):
             values[name] = value  # checked against the known schemes by SolverSettings
         else:
             values[name] = _positive(value, f"solver.{name}", integer=name in INTEGER_SOLVER_KEYS)

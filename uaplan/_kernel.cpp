@@ -1,0 +1,242 @@
+// Compiled end-point map of uaplan: the same computation as the Python reference kernel in
+// end_point_map.py (explicit Runge-Kutta on the PFL system (5) with the exact discrete
+// sensitivities and the penalty/regularization integrals), without the per-stage Python cost.
+//
+// The Pinocchio model is rebuilt here from its joints, placements and inertias (passed from the
+// Python model), so no Pinocchio object crosses the language boundary and the module does not
+// depend on the binary interface of the installed Pinocchio: only its headers are used.
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+#include <vector>
+
+#include <pybind11/eigen.h>
+#include <pybind11/pybind11.h>
+#include <pybind11/stl.h>
+
+#include <pinocchio/multibody.hpp>
+#include <pinocchio/algorithm/crba.hpp>
+#include <pinocchio/algorithm/rnea.hpp>
+#include <pinocchio/algorithm/rnea-derivatives.hpp>
+
+namespace py = pybind11;
+using Eigen::Index;
+using Matrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
+using Vector = Eigen::VectorXd;
+using IndexVector = std::vector<Index>;
+
+namespace {
+
+enum JointKind { REVOLUTE = 0, PRISMATIC = 1, CONTINUOUS = 2 };
+
+double softplus(double z) { return std::max(z, 0.0) + std::log1p(std::exp(-std::abs(z))); }
+
+double sigmoid(double z) {
+  if (z >= 0) return 1.0 / (1.0 + std::exp(-z));
+  const double e = std::exp(z);
+  return e / (1.0 + e);
+}
+
+class Kernel {
+ public:
+  Kernel(const std::vector<int>& kinds, const Matrix& axes, const std::vector<int>& parents,
+         const std::vector<Matrix>& placements, const Vector& masses, const Matrix& levers,
+         const std::vector<Matrix>& rotational_inertias, const Vector& gravity, const Vector& damping,
+         const IndexVector& idx_a, const IndexVector& idx_b, const IndexVector& pos_in_x,
+         const IndexVector& vel_in_x, const IndexVector& idx_q)
+      : idx_a_(idx_a), idx_b_(idx_b), pos_in_x_(pos_in_x), vel_in_x_(vel_in_x), idx_q_(idx_q),
+        kinds_(kinds) {
+    const std::size_t joints = kinds.size();
+    for (std::size_t j = 0; j < joints; ++j) {
+      const Eigen::Vector3d axis = axes.row(j).transpose();
+      pinocchio::SE3 placement(Eigen::Matrix3d(placements[j].topLeftCorner<3, 3>()),
+                               Eigen::Vector3d(placements[j].topRightCorner<3, 1>()));
+      pinocchio::JointIndex id;
+      const std::string name = "joint" + std::to_string(j + 1);
+      if (kinds[j] == REVOLUTE)
+        id = model_.addJoint(parents[j], pinocchio::JointModelRevoluteUnaligned(axis), placement, name);
+      else if (kinds[j] == PRISMATIC)
+        id = model_.addJoint(parents[j], pinocchio::JointModelPrismaticUnaligned(axis), placement, name);
+      else
+        id = model_.addJoint(parents[j], pinocchio::JointModelRevoluteUnboundedUnaligned(axis), placement, name);
+      model_.appendBodyToJoint(id, pinocchio::Inertia(masses[j], levers.row(j).transpose(),
+                                                      Eigen::Matrix3d(rotational_inertias[j])));
+    }
+    model_.gravity.linear(gravity);
+    data_ = pinocchio::Data(model_);
+    nv_ = model_.nv;
+    n_ = 2 * nv_;
+    m_ = static_cast<Index>(idx_a.size());
+    nb_ = static_cast<Index>(idx_b.size());
+    damping_b_.resize(nb_);
+    for (Index k = 0; k < nb_; ++k) damping_b_[k] = damping[idx_b[k]];
+    q_ = Vector::Zero(model_.nq);
+    acc_ = Vector::Zero(nv_);
+    theta_.resize(nv_);
+    v_.resize(nv_);
+    A_ = Matrix::Zero(n_, n_);
+    for (Index k = 0; k < m_; ++k) A_(k, m_ + k) = 1.0;
+    for (Index k = 0; k < nb_; ++k) A_(2 * m_ + k, 2 * m_ + nb_ + k) = 1.0;
+    B_ = Matrix::Zero(n_, m_);
+    for (Index k = 0; k < m_; ++k) B_(m_ + k, k) = 1.0;
+  }
+
+  Index state_dim() const { return n_; }
+
+  // x' and, when jacobian, A = d(f + G u)/dx and B = G, into A_ and B_.
+  void dynamics(const Vector& x, const Vector& u, Vector& dx, bool jacobian) {
+    for (Index i = 0; i < nv_; ++i) {
+      theta_[i] = x[pos_in_x_[i]];
+      v_[i] = x[vel_in_x_[i]];
+    }
+    for (std::size_t j = 0; j < kinds_.size(); ++j) {
+      const Index iq = idx_q_[j];
+      if (kinds_[j] == CONTINUOUS) {
+        q_[iq] = std::cos(theta_[j]);
+        q_[iq + 1] = std::sin(theta_[j]);
+      } else {
+        q_[iq] = theta_[j];
+      }
+    }
+    acc_.setZero();
+    for (Index k = 0; k < m_; ++k) acc_[idx_a_[k]] = u[k];
+    pinocchio::crba(model_, data_, q_);
+    data_.M.triangularView<Eigen::StrictlyLower>() = data_.M.transpose().triangularView<Eigen::StrictlyLower>();
+    const Vector h = pinocchio::rnea(model_, data_, q_, v_, acc_);
+    Eigen::MatrixXd Mbb(nb_, nb_), Mba(nb_, m_);
+    Vector rhs(nb_);
+    for (Index r = 0; r < nb_; ++r) {
+      for (Index c = 0; c < nb_; ++c) Mbb(r, c) = data_.M(idx_b_[r], idx_b_[c]);
+      for (Index c = 0; c < m_; ++c) Mba(r, c) = data_.M(idx_b_[r], idx_a_[c]);
+      rhs[r] = h[idx_b_[r]] + damping_b_[r] * v_[idx_b_[r]];
+    }
+    const Eigen::LDLT<Eigen::MatrixXd> factor(Mbb);
+    const Vector ddq_b = -factor.solve(rhs);
+    dx.resize(n_);
+    for (Index k = 0; k < m_; ++k) {
+      dx[k] = x[m_ + k];
+      dx[m_ + k] = u[k];
+    }
+    for (Index k = 0; k < nb_; ++k) {
+      dx[2 * m_ + k] = x[2 * m_ + nb_ + k];
+      dx[2 * m_ + nb_ + k] = ddq_b[k];
+    }
+    if (!jacobian) return;
+    for (Index k = 0; k < nb_; ++k) acc_[idx_b_[k]] = ddq_b[k];
+    pinocchio::computeRNEADerivatives(model_, data_, q_, v_, acc_);
+    Eigen::MatrixXd R(nb_, 2 * nv_ + m_);
+    for (Index r = 0; r < nb_; ++r) {
+      for (Index c = 0; c < nv_; ++c) {
+        R(r, c) = data_.dtau_dq(idx_b_[r], c);
+        R(r, nv_ + c) = data_.dtau_dv(idx_b_[r], c);
+      }
+      R(r, nv_ + idx_b_[r]) += damping_b_[r];
+      R.block(r, 2 * nv_, 1, m_) = Mba.row(r);
+    }
+    const Eigen::MatrixXd sol = -factor.solve(R);
+    for (Index r = 0; r < nb_; ++r) {
+      const Index row = 2 * m_ + nb_ + r;
+      for (Index c = 0; c < nv_; ++c) {
+        A_(row, pos_in_x_[c]) = sol(r, c);
+        A_(row, vel_in_x_[c]) = sol(r, nv_ + c);
+      }
+      for (Index c = 0; c < m_; ++c) B_(row, c) = sol(r, 2 * nv_ + c);
+    }
+  }
+
+  // Explicit Runge-Kutta over `steps` steps; see EndPointMap._integrate for the meaning.
+  py::tuple integrate(const Matrix& U, const Matrix& phi, const Matrix& a, const Vector& b, double h,
+                      const Vector& x0, const IndexVector& pen_index, const Vector& lower,
+                      const Vector& upper, double beta, bool jacobian) {
+    const Index stages = b.size();
+    const Index steps = U.rows() / stages;
+    const Index nf = phi.cols();
+    const Index s = m_ * nf;
+    const Index nbounds = static_cast<Index>(pen_index.size());
+    Matrix X(steps + 1, n_);
+    X.setConstant(std::numeric_limits<double>::quiet_NaN());
+    Vector x = x0;
+    X.row(0) = x.transpose();
+    Matrix S = Matrix::Zero(n_, jacobian ? s : 0);
+    double pen = 0.0, reg = 0.0;
+    Vector dpen = Vector::Zero(jacobian ? s : 0), dreg = Vector::Zero(jacobian ? s : 0);
+    std::vector<Vector> ks(stages);
+    std::vector<Matrix> dks(jacobian ? stages : 0);
+    Vector xs(n_), dx_sum(n_), grad(n_), u(m_);
+    Matrix Ss, dS_sum;
+    for (Index k = 0; k < steps; ++k) {
+      dx_sum.setZero();
+      if (jacobian) dS_sum = Matrix::Zero(n_, s);
+      for (Index i = 0; i < stages; ++i) {
+        xs = x;
+        if (jacobian) Ss = S;
+        for (Index j = 0; j < i; ++j) {
+          const double ha = h * a(i, j);
+          if (ha == 0.0) continue;
+          xs += ha * ks[j];
+          if (jacobian) Ss += ha * dks[j];
+        }
+        const Index row = k * stages + i;
+        u = U.row(row).transpose();
+        dynamics(xs, u, ks[i], jacobian);
+        const double w = b[i];
+        if (jacobian) {
+          Matrix dk = A_ * Ss;
+          for (Index c = 0; c < m_; ++c)
+            dk.middleCols(c * nf, nf).noalias() += B_.col(c) * phi.row(row);
+          dks[i] = dk;
+          if (w != 0.0) {
+            dS_sum += w * dk;
+            dreg += (2.0 * w) * (Ss.transpose() * xs);
+          }
+        }
+        if (w != 0.0) {
+          dx_sum += w * ks[i];
+          reg += w * xs.squaredNorm();
+          if (nbounds) {
+            double value = 0.0;
+            grad.setZero();
+            for (Index p = 0; p < nbounds; ++p) {
+              const double xi = xs[pen_index[p]];
+              const double up = beta * (xi - upper[p]), lo = beta * (lower[p] - xi);
+              value += (softplus(up) + softplus(lo)) / beta;
+              grad[pen_index[p]] += sigmoid(up) - sigmoid(lo);
+            }
+            pen += w * value;
+            if (jacobian) dpen += w * (Ss.transpose() * grad);
+          }
+        }
+      }
+      x += h * dx_sum;
+      if (jacobian) S += h * dS_sum;
+      X.row(k + 1) = x.transpose();
+      if (!x.allFinite()) {
+        X.bottomRows(steps - k - 1).setConstant(std::numeric_limits<double>::quiet_NaN());
+        break;
+      }
+    }
+    if (!jacobian) return py::make_tuple(X, py::none(), h * pen, h * reg, py::none(), py::none());
+    return py::make_tuple(X, S, h * pen, h * reg, Vector(h * dpen), Vector(h * dreg));
+  }
+
+ private:
+  pinocchio::Model model_;
+  pinocchio::Data data_;
+  IndexVector idx_a_, idx_b_, pos_in_x_, vel_in_x_, idx_q_;
+  std::vector<int> kinds_;
+  Index nv_ = 0, n_ = 0, m_ = 0, nb_ = 0;
+  Vector damping_b_, q_, acc_, theta_, v_;
+  Matrix A_, B_;
+};
+
+}  // namespace
+
+PYBIND11_MODULE(_kernel, module) {
+  module.doc() = "Compiled end-point map of uaplan (see end_point_map.py for the reference kernel).";
+  py::class_<Kernel>(module, "Kernel")
+      .def(py::init<const std::vector<int>&, const Matrix&, const std::vector<int>&, const std::vector<Matrix>&,
+                    const Vector&, const Matrix&, const std::vector<Matrix>&, const Vector&, const Vector&,
+                    const IndexVector&, const IndexVector&, const IndexVector&, const IndexVector&,
+                    const IndexVector&>())
+      .def("integrate", &Kernel::integrate);
+}
