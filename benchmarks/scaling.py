@@ -27,10 +27,11 @@ ROBOTS = {
 }
 
 
-def seconds_per_evaluation(robot: uaplan.Robot, steps: int, harmonics: int, repeats: int = 3) -> float:
+def seconds_per_evaluation(robot: uaplan.Robot, steps: int, harmonics: int, repeats: int = 3,
+                           kernel: str = "auto") -> float:
     basis = uaplan.FourierBasis(harmonics, 1.0)
     problem = uaplan.Problem(robot, np.zeros(robot.state_dim) + 0.1, np.zeros(robot.state_dim), basis,
-                             settings=uaplan.SolverSettings(steps=steps))
+                             settings=uaplan.SolverSettings(steps=steps, kernel=kernel))
     end_point_map = problem.end_point_map()
     lam = np.array(problem.initial)
     best = np.inf
@@ -47,11 +48,15 @@ def main() -> None:
     args = parser.parse_args()
     pr = uaplan.Robot.from_urdf(*ROBOTS["PR-bar (n=2)"])
 
+    kernel = uaplan.Problem(pr, np.zeros(4), np.zeros(4), uaplan.FourierBasis(1, 1.0)).end_point_map().kernel
+    print(f"kernel: {kernel}")
     steps = [100, 250, 500, 1000, 2000, 4000]
     by_steps = [seconds_per_evaluation(pr, s, 4) for s in steps]
     print("PR-bar, 4 harmonics: seconds per end-point map with sensitivities")
     for s, t in zip(steps, by_steps):
         print(f"  steps {s:5d}: {t * 1e3:8.1f} ms  ({t / (4 * s) * 1e6:5.1f} us per RK4 stage)")
+    python = seconds_per_evaluation(pr, 1000, 4, kernel="python")
+    print(f"  python reference kernel, 1000 steps: {python * 1e3:.1f} ms ({python / 4000 * 1e6:.1f} us per stage)")
 
     harmonics = [2, 4, 8, 16]
     by_harmonics = [seconds_per_evaluation(pr, 1000, h) for h in harmonics]
@@ -90,7 +95,7 @@ def main() -> None:
     axes[2].set_xlabel("ms (1000 steps, 4 harmonics)")
     for ax in axes:
         ax.grid(alpha=0.3)
-    fig.suptitle("uaplan cost growth (pure-Python kernel)")
+    fig.suptitle(f"uaplan cost growth ({kernel} kernel)")
     fig.tight_layout()
     fig.savefig(args.out, dpi=110)
     print(f"plot written to {args.out}")
