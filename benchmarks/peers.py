@@ -13,7 +13,7 @@ error < 1e-6 and every bound held.  Peers:
   hard terminal equality, state bounds on the shooting nodes, minimum integral of u^2.
 
 Crocoddyl FDDP is not run here: its 3.2.1 wheel silently drops gravity beside pin 4.1.0, which
-uaplan uses; see benchmarks/README.md.
+uaplan uses; benchmarks/peer_crocoddyl.py runs it in its own environment (benchmarks/README.md).
 """
 
 from __future__ import annotations
