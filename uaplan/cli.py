@@ -143,7 +143,7 @@ def describe(task: Task) -> str:
         lines.append("bounds: none")
     s = problem.settings
     lines.append(f"solver: gamma {s.gamma:g}, tolerance {s.tolerance:g}, {s.integrator} x {s.steps} steps, beta {s.beta:g}, "
-                 f"max_iterations {s.max_iterations}")
+                 f"max_iterations {s.max_iterations}, {problem.end_point_map().kernel} kernel")
     return "\n".join(lines)
 
 
