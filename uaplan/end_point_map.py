@@ -115,14 +115,6 @@ class EndPointMap:
         coefficients = np.asarray(lam, float).reshape(self.m, self.basis.n_functions)
         return self._phi @ coefficients.T
 
-    def gram_matrix(self, lam: np.ndarray) -> np.ndarray:
-        """The Gram matrix (9) of the finite representation, J J^T with J = dx(T)/dlambda (18).
-
-        lambda is regular (the end point can be moved in every direction) iff it has full rank 2n.
-        """
-        J = self(lam, jacobian=True).jacobian
-        return J @ J.T
-
     def __call__(self, lam: np.ndarray, jacobian: bool = False) -> Trajectory:
         """Integrate the regularized system (11) for parameters lambda.
 
