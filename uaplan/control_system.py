@@ -128,9 +128,8 @@ class ControlSystem:
         theta, v = r.split(x)
         q = r.configuration(theta)
         u = np.asarray(u, float)
-        ddq_b, _, _ = self._passive_acceleration(q, v, u)
+        ddq_b, _, _ = self._passive_acceleration(q, v, u)  # also sets the active accelerations
         acc = self._acc
-        acc[r.idx_a] = u
         acc[r.idx_b] = ddq_b
         tau = pin.rnea(self._model, self._data, q, v, acc)
         return tau[r.idx_a] + r.damping_a * v[r.idx_a]

@@ -109,11 +109,22 @@ class EndPointMap:
         self._weights = [float(w) for w in integrator.b]
         self._compiled = select_kernel(system.robot, kernel)
         self.kernel = "python" if self._compiled is None else "compiled"
+        if self._compiled is not None:
+            # the compiled kernel's constant arguments, converted once
+            stages = integrator.stages
+            self._compiled_args = (
+                self._phi.reshape(self.steps * stages, basis.n_functions),
+                np.ascontiguousarray(integrator.a), np.asarray(integrator.b), self.h, self.x0,
+                [int(i) for i in penalty.index], penalty.lower, penalty.upper, penalty.beta,
+            )
 
     def controls(self, lam: np.ndarray) -> np.ndarray:
         """u at every stage time (steps, stages, m)."""
-        coefficients = np.asarray(lam, float).reshape(self.m, self.basis.n_functions)
-        return self._phi @ coefficients.T
+        return self._phi @ self._coefficients(lam).T
+
+    def _coefficients(self, lam: np.ndarray) -> np.ndarray:
+        """lambda as one row of basis coefficients per control."""
+        return np.asarray(lam, float).reshape(self.m, self.basis.n_functions)
 
     def __call__(self, lam: np.ndarray, jacobian: bool = False) -> Trajectory:
         """Integrate the regularized system (11) for parameters lambda.
@@ -130,16 +141,9 @@ class EndPointMap:
         return self._integrate(lam, jacobian)
 
     def _integrate_compiled(self, lam: np.ndarray, jacobian: bool) -> Trajectory:
-        m, nf = self.m, self.basis.n_functions
-        stages = self.integrator.stages
-        U = self.controls(lam).reshape(self.steps * stages, m)
-        penalty = self.penalty
-        X, S, pen, reg, dpen, dreg = self._compiled.integrate(
-            U, self._phi.reshape(self.steps * stages, nf), np.ascontiguousarray(self.integrator.a),
-            np.asarray(self.integrator.b), self.h, np.asarray(self.x0), [int(i) for i in penalty.index],
-            penalty.lower, penalty.upper, penalty.beta, jacobian,
-        )
-        u = self._phi_grid @ lam.reshape(m, nf).T
+        U = self.controls(lam).reshape(self.steps * self.integrator.stages, self.m)
+        X, S, pen, reg, dpen, dreg = self._compiled.integrate(U, *self._compiled_args, jacobian)
+        u = self._phi_grid @ self._coefficients(lam).T
         return Trajectory(self.t, X, u, float(pen), float(reg), S, dpen, dreg)
 
     # ----------------------------------------------------------------------------------------
@@ -153,7 +157,7 @@ class EndPointMap:
         phi = self._phi
         X = np.empty((self.steps + 1, n))
         X[0] = x = self.x0
-        S = np.zeros((n, s))  # dx/dlambda
+        S = np.zeros((n, s)) if jacobian else None  # dx/dlambda
         pen = reg = 0.0
         dpen = np.zeros(s)
         dreg = np.zeros(s)
@@ -161,7 +165,7 @@ class EndPointMap:
             for k in range(self.steps):
                 ks, dks = [], []
                 dx_sum = np.zeros(n)
-                dS_sum = np.zeros((n, s))
+                dS_sum = np.zeros((n, s)) if jacobian else None
                 Uk, phik = U[k], phi[k]
                 for i, w, coupling in scheme:
                     xs, Ss = x, S
@@ -197,7 +201,7 @@ class EndPointMap:
                 if not np.all(np.isfinite(x)):
                     X[k + 2:] = np.nan
                     break
-        u = self._phi_grid @ np.asarray(lam, float).reshape(m, nf).T
+        u = self._phi_grid @ self._coefficients(lam).T
         if not jacobian:
             return Trajectory(self.t, X, u, float(h * pen), float(h * reg))
         return Trajectory(self.t, X, u, float(h * pen), float(h * reg), S, h * dpen, h * dreg)

@@ -132,7 +132,7 @@ class ImbalancedJacobianPlanner:
 
     # ----------------------------------------------------------------------------------------
     def _search(self, lam, d, alpha, current, best):
-        """Step search: (alpha, trajectory, error, norm, downhill) or None when stalled."""
+        """Step search: (alpha, trajectory, error, norm, downhill, trials), or None when stalled."""
         fallback = None
         trial, trials = alpha, 0
         while trial >= MIN_STEP:
