@@ -79,6 +79,13 @@ class Kernel {
     for (Index k = 0; k < nb_; ++k) A_(2 * m_ + k, 2 * m_ + nb_ + k) = 1.0;
     B_ = Matrix::Zero(n_, m_);
     for (Index k = 0; k < m_; ++k) B_(m_ + k, k) = 1.0;
+    // work buffers of dynamics(), sized once so that the integration loop allocates nothing
+    Mbb_.resize(nb_, nb_);
+    Mba_.resize(nb_, m_);
+    rhs_.resize(nb_);
+    ddq_b_.resize(nb_);
+    R_.resize(nb_, 2 * nv_ + m_);
+    sol_.resize(nb_, 2 * nv_ + m_);
   }
 
   Index state_dim() const { return n_; }
@@ -102,16 +109,15 @@ class Kernel {
     for (Index k = 0; k < m_; ++k) acc_[idx_a_[k]] = u[k];
     pinocchio::crba(model_, data_, q_);
     data_.M.triangularView<Eigen::StrictlyLower>() = data_.M.transpose().triangularView<Eigen::StrictlyLower>();
-    const Vector h = pinocchio::rnea(model_, data_, q_, v_, acc_);
-    Eigen::MatrixXd Mbb(nb_, nb_), Mba(nb_, m_);
-    Vector rhs(nb_);
+    const Vector& h = pinocchio::rnea(model_, data_, q_, v_, acc_);  // data_.tau
     for (Index r = 0; r < nb_; ++r) {
-      for (Index c = 0; c < nb_; ++c) Mbb(r, c) = data_.M(idx_b_[r], idx_b_[c]);
-      for (Index c = 0; c < m_; ++c) Mba(r, c) = data_.M(idx_b_[r], idx_a_[c]);
-      rhs[r] = h[idx_b_[r]] + damping_b_[r] * v_[idx_b_[r]];
+      for (Index c = 0; c < nb_; ++c) Mbb_(r, c) = data_.M(idx_b_[r], idx_b_[c]);
+      for (Index c = 0; c < m_; ++c) Mba_(r, c) = data_.M(idx_b_[r], idx_a_[c]);
+      rhs_[r] = h[idx_b_[r]] + damping_b_[r] * v_[idx_b_[r]];
     }
-    const Eigen::LDLT<Eigen::MatrixXd> factor(Mbb);
-    const Vector ddq_b = -factor.solve(rhs);
+    factor_.compute(Mbb_);
+    ddq_b_ = -factor_.solve(rhs_);
+    const Vector& ddq_b = ddq_b_;
     dx.resize(n_);
     for (Index k = 0; k < m_; ++k) {
       dx[k] = x[m_ + k];
@@ -124,16 +130,16 @@ class Kernel {
     if (!jacobian) return;
     for (Index k = 0; k < nb_; ++k) acc_[idx_b_[k]] = ddq_b[k];
     pinocchio::computeRNEADerivatives(model_, data_, q_, v_, acc_);
-    Eigen::MatrixXd R(nb_, 2 * nv_ + m_);
     for (Index r = 0; r < nb_; ++r) {
       for (Index c = 0; c < nv_; ++c) {
-        R(r, c) = data_.dtau_dq(idx_b_[r], c);
-        R(r, nv_ + c) = data_.dtau_dv(idx_b_[r], c);
+        R_(r, c) = data_.dtau_dq(idx_b_[r], c);
+        R_(r, nv_ + c) = data_.dtau_dv(idx_b_[r], c);
       }
-      R(r, nv_ + idx_b_[r]) += damping_b_[r];
-      R.block(r, 2 * nv_, 1, m_) = Mba.row(r);
+      R_(r, nv_ + idx_b_[r]) += damping_b_[r];
+      R_.block(r, 2 * nv_, 1, m_) = Mba_.row(r);
     }
-    const Eigen::MatrixXd sol = -factor.solve(R);
+    sol_ = -factor_.solve(R_);
+    const Eigen::MatrixXd& sol = sol_;
     for (Index r = 0; r < nb_; ++r) {
       const Index row = 2 * m_ + nb_ + r;
       for (Index c = 0; c < nv_; ++c) {
@@ -160,13 +166,13 @@ class Kernel {
     Matrix S = Matrix::Zero(n_, jacobian ? s : 0);
     double pen = 0.0, reg = 0.0;
     Vector dpen = Vector::Zero(jacobian ? s : 0), dreg = Vector::Zero(jacobian ? s : 0);
-    std::vector<Vector> ks(stages);
-    std::vector<Matrix> dks(jacobian ? stages : 0);
+    std::vector<Vector> ks(stages, Vector(n_));
+    std::vector<Matrix> dks(jacobian ? stages : 0, Matrix(n_, s));
     Vector xs(n_), dx_sum(n_), grad(n_), u(m_);
-    Matrix Ss, dS_sum;
+    Matrix Ss(n_, jacobian ? s : 0), dS_sum(n_, jacobian ? s : 0);
     for (Index k = 0; k < steps; ++k) {
       dx_sum.setZero();
-      if (jacobian) dS_sum = Matrix::Zero(n_, s);
+      if (jacobian) dS_sum.setZero();
       for (Index i = 0; i < stages; ++i) {
         xs = x;
         if (jacobian) Ss = S;
@@ -181,13 +187,13 @@ class Kernel {
         dynamics(xs, u, ks[i], jacobian);
         const double w = b[i];
         if (jacobian) {
-          Matrix dk = A_ * Ss;
+          Matrix& dk = dks[i];
+          dk.noalias() = A_ * Ss;
           for (Index c = 0; c < m_; ++c)
             dk.middleCols(c * nf, nf).noalias() += B_.col(c) * phi.row(row);
-          dks[i] = dk;
           if (w != 0.0) {
             dS_sum += w * dk;
-            dreg += (2.0 * w) * (Ss.transpose() * xs);
+            dreg.noalias() += (2.0 * w) * (Ss.transpose() * xs);
           }
         }
         if (w != 0.0) {
@@ -203,7 +209,7 @@ class Kernel {
               grad[pen_index[p]] += sigmoid(up) - sigmoid(lo);
             }
             pen += w * value;
-            if (jacobian) dpen += w * (Ss.transpose() * grad);
+            if (jacobian) dpen.noalias() += w * (Ss.transpose() * grad);
           }
         }
       }
@@ -227,6 +233,9 @@ class Kernel {
   Index nv_ = 0, n_ = 0, m_ = 0, nb_ = 0;
   Vector damping_b_, q_, acc_, theta_, v_;
   Matrix A_, B_;
+  Eigen::MatrixXd Mbb_, Mba_, R_, sol_;
+  Vector rhs_, ddq_b_;
+  Eigen::LDLT<Eigen::MatrixXd> factor_;
 };
 
 }  // namespace
