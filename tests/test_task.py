@@ -89,8 +89,12 @@ ERRORS = {
     "bad number": (lambda d: d["goal"].update(cart=["two", 0]), "goal.cart[0]", "'two'"),
     "missing URDF": (lambda d: d["robot"].update(urdf="nothere.urdf"), "robot.urdf", "does not exist"),
     "unknown catalogue robot": (lambda d: d["robot"].update(urdf="example-robot-data:nope"), "robot.urdf", "no robot 'nope'"),
-    "unknown basis": (lambda d: d["control"].update(basis="wavelet"), "control.basis", "available: fourier"),
+    "unknown basis": (lambda d: d["control"].update(basis="wavelet"), "control.basis", "available: bspline, fourier, legendre"),
     "friction joint": (lambda d: d["robot"].update(friction={"elbow": 1}), "robot.friction.elbow", "joint not in the URDF"),
+    "size key of another basis": (lambda d: d["control"].update(knots=6), "control.knots", "belongs to the bspline basis"),
+    "bspline without knots": (lambda d: d.update(control={"basis": "bspline"}), "control.knots", "is required"),
+    "too few knots": (lambda d: d.update(control={"basis": "bspline", "knots": 1}), "control.knots", "integer >= 2"),
+    "negative degree": (lambda d: d.update(control={"basis": "legendre", "degree": -1}), "control.degree", "-1"),
 }
 
 

@@ -14,7 +14,7 @@ state bounds as an extra state driven by a smooth plus function, and the iterati
 
 __version__ = "0.1.0"
 
-from .basis import ControlBasis, FourierBasis
+from .basis import BSplineBasis, ControlBasis, FourierBasis, LegendreBasis
 from .constraints import Bound, Penalty, smooth_plus
 from .control_system import ControlSystem
 from .end_point_map import EndPointMap, Trajectory
@@ -29,6 +29,7 @@ from .task import Task, load_task, task_from_mapping
 from .verification import BoundReport, Verification, verify
 
 __all__ = [
+    "BSplineBasis",
     "Bound",
     "BoundReport",
     "ControlBasis",
@@ -38,6 +39,7 @@ __all__ = [
     "ImbalancedJacobianPlanner",
     "Iteration",
     "Joint",
+    "LegendreBasis",
     "ModelError",
     "Penalty",
     "PlanResult",

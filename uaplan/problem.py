@@ -102,8 +102,8 @@ class Problem:
         goal: Desired state x_d (2n,).
         basis: Control basis P(t); its horizon is the time horizon T [s].
         bounds: State bounds (6).
-        initial: Initial parameters lambda0 (s,); default: 1 for each control's first
-            coefficient, 0 elsewhere (the paper's lambda0).
+        initial: Initial parameters lambda0 (s,); default: the coefficients of u = 1 on every
+            active joint (for the Fourier basis the paper's lambda0 = (1, 0, ..., 0) per joint).
         settings: Solver settings.
     """
 
@@ -132,8 +132,7 @@ class Problem:
                     )
         s = self.basis.parameter_size(self.robot.m)
         if self.initial is None:
-            lam = np.zeros(s)
-            lam[:: self.basis.n_functions] = 1.0
+            lam = np.tile(self.basis.constant(), self.robot.m)
         else:
             lam = np.array(self.initial, dtype=float).ravel()
             if lam.shape != (s,):

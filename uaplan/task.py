@@ -17,7 +17,7 @@ from typing import Any, Mapping
 
 import numpy as np
 
-from .basis import BASES, ControlBasis, FourierBasis
+from .basis import BASES, ControlBasis, FourierBasis, LegendreBasis
 from .constraints import Bound
 from .errors import MISSING, ModelError, TaskError
 from .problem import Problem, SolverSettings
@@ -26,7 +26,7 @@ from .robot import EXAMPLE_ROBOT_DATA_PREFIX, Robot, load_model
 TOP_KEYS = ("robot", "horizon", "start", "goal", "bounds", "control", "solver")
 ROBOT_KEYS = ("urdf", "passive", "friction", "gravity")
 BOUND_KEYS = ("joint", "quantity", "lower", "upper")
-CONTROL_KEYS = ("basis", "harmonics", "initial")
+CONTROL_KEYS = ("basis", *(cls.size_key for cls in BASES.values()), "initial")
 SOLVER_KEYS = tuple(SolverSettings.__dataclass_fields__)
 INTEGER_SOLVER_KEYS = ("max_iterations", "steps")
 
@@ -257,8 +257,21 @@ def _control(robot: Robot, spec: Any, horizon: float) -> tuple[ControlBasis, np.
     name = spec.get("basis", FourierBasis.name)
     if name not in BASES:
         raise TaskError("control.basis", name, f"unknown basis (available: {', '.join(sorted(BASES))})")
-    harmonics = _positive(_required(spec, "harmonics", "control.harmonics"), "control.harmonics", integer=True)
-    basis = BASES[name](harmonics, horizon)
+    cls = BASES[name]
+    for other in BASES.values():
+        if other.size_key != cls.size_key and other.size_key in spec:
+            raise TaskError(f"control.{other.size_key}", spec[other.size_key],
+                            f"belongs to the {other.name} basis; the {name} basis takes control.{cls.size_key}")
+    key = f"control.{cls.size_key}"
+    size = _required(spec, cls.size_key, key)
+    if cls is LegendreBasis and size == 0:
+        basis = cls(0, horizon)
+    else:
+        size = _positive(size, key, integer=True)
+        try:
+            basis = cls(size, horizon)
+        except ValueError as e:
+            raise TaskError(key, size, str(e)) from None
     initial = spec.get("initial")
     if initial is not None:
         # its length is checked by the Problem, against the basis and the active joints
