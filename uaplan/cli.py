@@ -23,13 +23,11 @@ import numpy as np
 
 from . import __version__
 from .errors import ResultFileError, UaplanError
-from .planner import Iteration, plan
+from .planner import Iteration, gram_rank, plan
 from .result import load_result
 from .task import Task, load_task
 
 EXIT_SUCCESS, EXIT_FAILURE, EXIT_BAD_INPUT = 0, 1, 2
-#: Singular values of J below this fraction of the largest count as lost directions.
-RANK_TOLERANCE = 1e-8
 
 
 def get_argument_parser() -> argparse.ArgumentParser:
@@ -51,6 +49,10 @@ def get_argument_parser() -> argparse.ArgumentParser:
     solve.add_argument("--html", metavar="FILE", help="also write a self-contained HTML animation")
     solve.add_argument("--play", action="store_true", help="play the motion in meshcat afterwards")
     solve.add_argument("--quiet", "-q", action="store_true", help="print only the closing summary")
+    solve.add_argument("--restarts", type=_positive_int, default=1, metavar="K",
+                       help="try up to K initial guesses (control.initial, then K-1 seeded random ones) and "
+                            "keep the first verified plan (default 1)")
+    solve.add_argument("--seed", type=int, default=0, help="seed of the random initial guesses (default 0)")
     solve.set_defaults(run=solve_command)
 
     plot = sub.add_parser("plot", help="write the figures of a planned motion")
@@ -66,6 +68,16 @@ def get_argument_parser() -> argparse.ArgumentParser:
     play.add_argument("--loops", type=int, default=None, help="play this many times (default: until Ctrl-C)")
     play.set_defaults(run=play_command)
     return parser
+
+
+def _positive_int(text: str) -> int:
+    try:
+        value = int(text)
+    except ValueError:
+        value = 0
+    if value < 1:
+        raise argparse.ArgumentTypeError(f"must be a positive integer, got {text!r}")
+    return value
 
 
 # ------------------------------------------------------------------------------------------------
@@ -157,7 +169,7 @@ def check_command(args: argparse.Namespace) -> int:
         print("controllability: the motion for lambda0 is not finite; choose a smaller control.initial")
         return EXIT_FAILURE
     singular = np.linalg.svd(J, compute_uv=False)
-    rank = int(np.sum(singular > RANK_TOLERANCE * singular[0])) if singular[0] > 0 else 0
+    rank, _ = gram_rank(J)
     n = problem.robot.state_dim
     print(f"Gram matrix (9) along lambda0: rank {rank} of {n}; singular values of J: "
           + ", ".join(f"{v:.3g}" for v in singular))
@@ -179,9 +191,13 @@ def solve_command(args: argparse.Namespace) -> int:
     if not args.quiet:
         print(describe(task), flush=True)
         progress = Progress()
-    result = plan(problem, callback=progress)
-    if progress is not None:
-        progress.close()
+    def on_attempt(attempt: int, result) -> None:
+        if progress is not None:
+            progress.close()
+        if args.restarts > 1 and not args.quiet:
+            print(f"initial guess {attempt} of {args.restarts}: {result.message}", flush=True)
+
+    result = plan(problem, callback=progress, restarts=args.restarts, seed=args.seed, on_attempt=on_attempt)
     print(result.summary())
     if args.output is not None:
         _write_atomically(result, args.output)

@@ -35,18 +35,22 @@ binds.  The changes, and why each is there:
   below ``RCOND`` of the largest discarded, so a nearly singular J J^T gives no blow-up.
 
 Non-convergence, a stall (no step is acceptable) and divergence are returned as a status in the
-:class:`~uaplan.result.PlanResult`, never raised.
+:class:`~uaplan.result.PlanResult`, never raised.  What is refused, before any iteration, is a
+lambda0 along which the Gram matrix (9) is singular: there the inertial coupling cannot move the
+end point in every direction, and (19) has no direction to offer.
 """
 
 from __future__ import annotations
 
 import math
 import time
+from dataclasses import replace
 from typing import Callable, NamedTuple
 
 import numpy as np
 
 from .end_point_map import Trajectory
+from .errors import ModelError
 from .problem import Problem
 from .result import PlanResult, Status
 from .verification import verify
@@ -62,6 +66,9 @@ UPHILL_FACTOR = 2.0
 ROW_ACTIVATION = 1e-2
 #: Singular values of J below this fraction of the largest are discarded.
 RCOND = 1e-13
+#: Along lambda0, a singular value of dx(T)/dlambda below this fraction of the largest means
+#: that the Gram matrix (9) is rank-deficient (the task is refused).
+RANK_TOLERANCE = 1e-8
 
 
 class Iteration(NamedTuple):
@@ -161,6 +168,7 @@ class ImbalancedJacobianPlanner:
         if not trajectory.finite:
             status = Status.DIVERGED
         else:
+            check_gram_rank(problem, trajectory.jacobian)
             status = Status.MAX_ITERATIONS
             e = self.error(trajectory)
             norms.append(float(np.linalg.norm(e)))
@@ -196,14 +204,78 @@ class ImbalancedJacobianPlanner:
             self.callback(Iteration(iteration, norm, end_point_error, trajectory.penalty, alpha, trials, margin))
 
 
-def plan(problem: Problem, callback: Callable[[Iteration], None] | None = None) -> PlanResult:
+def gram_rank(jacobian: np.ndarray) -> tuple[int, np.ndarray]:
+    """Rank r of the Gram matrix (9) = J J^T from the singular values of J = dx(T)/dlambda, and
+    the unreachable state directions (2n, 2n - r), orthonormal columns."""
+    U, singular, _ = np.linalg.svd(jacobian, full_matrices=True)
+    rank = int(np.sum(singular > RANK_TOLERANCE * singular[0])) if singular[0] > 0 else 0
+    return rank, U[:, rank:]
+
+
+def check_gram_rank(problem: Problem, jacobian: np.ndarray) -> None:
+    """Refuse, naming the joints, a lambda0 along which the Gram matrix (9) is rank-deficient."""
+    n = problem.robot.state_dim
+    rank, lost_directions = gram_rank(jacobian)
+    if rank < n:
+        labels = problem.robot.state_labels
+        weight = np.linalg.norm(lost_directions, axis=1)  # how much of each component is lost
+        lost = [labels[i] for i in range(n) if weight[i] > 0.3]
+        joints = sorted({label.split(".")[0] for label in lost})
+        raise ModelError(
+            f"{problem.robot.source}: the Gram matrix (9) along lambda0 has rank {rank} of {n}: the inertial "
+            f"coupling cannot move {', '.join(lost)} (joint(s) {', '.join(joints)}) from this start; "
+            "check the passive joints' axes and masses, or try another control.initial, basis or horizon"
+        )
+
+
+def initial_guesses(problem: Problem, count: int, seed: int = 0) -> list[np.ndarray]:
+    """lambda0 of the problem, then ``count - 1`` seeded random guesses around it.
+
+    Each random guess adds normal noise, scaled like lambda0 (at least 1), to every coefficient.
+    """
+    if isinstance(count, bool) or not isinstance(count, (int, np.integer)) or count < 1:
+        raise ValueError(f"restarts must be a positive integer, got {count!r}")
+    rng = np.random.default_rng(seed)
+    base = np.asarray(problem.initial, float)
+    scale = max(1.0, float(np.abs(base).max()))
+    return [base] + [base + scale * rng.standard_normal(base.size) for _ in range(count - 1)]
+
+
+def plan(
+    problem: Problem,
+    callback: Callable[[Iteration], None] | None = None,
+    restarts: int = 1,
+    seed: int = 0,
+    on_attempt: Callable[[int, PlanResult], None] | None = None,
+) -> PlanResult:
     """Plan a motion for ``problem`` with the imbalanced Jacobian algorithm (19).
 
     Args:
         problem: The constrained motion planning problem.
         callback: Optional progress callback, called with an :class:`Iteration` per iteration.
+        restarts: Initial guesses to try, the first being ``problem.initial`` (see
+            :func:`initial_guesses`); the first verified plan is kept.
+        seed: Seed of the random guesses.
+        on_attempt: Called with (attempt number, result) after each attempt.
 
     Returns:
-        The :class:`~uaplan.result.PlanResult`; check ``result.success`` and ``result.message``.
+        The :class:`~uaplan.result.PlanResult` (of the first verified attempt, else of the one
+        with the smallest final error); ``result.attempts`` says how many were tried.
     """
-    return ImbalancedJacobianPlanner(problem, callback).solve()
+    results = []
+    for attempt, guess in enumerate(initial_guesses(problem, restarts, seed), start=1):
+        trial = problem if attempt == 1 else replace(problem, initial=guess)
+        try:
+            result = ImbalancedJacobianPlanner(trial, callback).solve()
+        except ModelError:
+            if attempt == 1:
+                raise  # the task's own lambda0 is singular: refused
+            continue  # a singular random guess: try the next one
+        result = replace(result, attempts=attempt)
+        if on_attempt is not None:
+            on_attempt(attempt, result)
+        if result.success:
+            return result
+        results.append(result)
+    best = min(results, key=lambda r: r.error_norms[-1] if r.error_norms.size else math.inf)
+    return replace(best, attempts=attempt)

@@ -55,6 +55,7 @@ class PlanResult:
         elapsed: Wall time of the iteration [s].
         verification: The dense re-simulation.
         state_labels: Names of the components of x.
+        attempts: Initial guesses tried to get this result (``plan(..., restarts=K)``).
     """
 
     status: Status
@@ -70,6 +71,7 @@ class PlanResult:
     elapsed: float
     verification: Verification
     state_labels: tuple[str, ...]
+    attempts: int = 1
 
     @property
     def success(self) -> bool:
@@ -105,7 +107,8 @@ class PlanResult:
         v = self.verification
         lines = [
             f"status: {self.message}",
-            f"iterations: {self.iterations}, time: {self.elapsed:.2f} s",
+            f"iterations: {self.iterations}, time: {self.elapsed:.2f} s"
+            + (f", initial guesses tried: {self.attempts}" if self.attempts > 1 else ""),
             f"error norm (planner): {self.error_norms[-1]:.3e}" if self.error_norms.size else "error norm: n/a",
             f"terminal error (dense re-simulation): {v.terminal_error:.3e}",
         ]
@@ -125,7 +128,7 @@ class PlanResult:
             t=self.t, x=self.x, u=self.u, tau=self.tau, **{"lambda": self.lam},
             error_norms=self.error_norms, step_sizes=self.step_sizes,
             success=np.bool_(self.success), status=np.str_(self.status.value), message=np.str_(self.message),
-            iterations=np.int64(self.iterations), elapsed=np.float64(self.elapsed),
+            iterations=np.int64(self.iterations), attempts=np.int64(self.attempts), elapsed=np.float64(self.elapsed),
             penalty=np.float64(self.penalty), state_labels=np.array(self.state_labels),
             verified_terminal_error=np.float64(v.terminal_error),
             bound_labels=np.array([b.label for b in v.bounds], dtype=str),
