@@ -12,7 +12,7 @@ from uaplan.integrators import INTEGRATORS, RK4
 def _map(robot, x0, bounds, steps=150, harmonics=3, horizon=1.0, beta=100.0, integrator=RK4):
     return EndPointMap(
         ControlSystem(robot), FourierBasis(harmonics, horizon), np.asarray(x0, float), steps,
-        Penalty(bounds, beta, robot.state_dim), integrator,
+        Penalty(bounds, beta, robot.state_dim, robot.m), integrator,
     )
 
 
@@ -21,6 +21,11 @@ CASES = {
     "pr": (pr_robot(0.02), [0, 0, -np.pi / 2, 0], [Bound(0, -0.05, 0.05, "cart"), Bound(3, -20, 1.0, "w")]),
     "rr": (rr_robot(0.15), [0, 0, np.pi / 4, 0], [Bound(1, -0.5, 0.5, "v")]),
     "two passive": (Robot.from_urdf(f"{DATA}/rrr.urdf", ["elbow", "wrist"]), [0, 0, 0.3, -0.2, 0, 0], [Bound(2, -0.2, 0.4, "e")]),
+    # control and torque bounds: the penalty depends on u and on tau(x, u)
+    "pr torque": (pr_robot(0.02), [0, 0, -np.pi / 2, 0],
+                  [Bound(0, -0.3, 0.3, "u", "control"), Bound(0, -0.05, 0.05, "tau", "torque")]),
+    "rrr torque": (Robot.from_urdf(f"{DATA}/rrr.urdf", ["wrist"], friction={"shoulder": 0.3, "wrist": 0.05}),
+                   [0.1, 0, 0.3, 0, -0.2, 0], [Bound(0, -0.02, 0.02, "t1", "torque"), Bound(1, -0.01, 0.03, "t2", "torque")]),
 }
 
 

@@ -28,14 +28,18 @@ ROBOTS = {
 }
 
 
+@pytest.mark.parametrize("bounded", ["states", "controls and torques"])
 @pytest.mark.parametrize("integrator", ["rk4", "rk8"])
 @pytest.mark.parametrize("name", ROBOTS)
-def test_compiled_kernel_equals_python_kernel(name, integrator, rng):
+def test_compiled_kernel_equals_python_kernel(name, integrator, bounded, rng):
     robot = ROBOTS[name]()
     n = robot.state_dim
     x0 = rng.uniform(-0.5, 0.5, n)
-    # a bound the motion crosses and an infinite side, so the penalty and its gradient matter
-    bounds = [Bound(0, x0[0] - 0.05, x0[0] + 0.05, "tight"), Bound(n - 1, -np.inf, 0.5, "one-sided")]
+    # bounds the motion crosses and an infinite side, so the penalty and its gradient matter
+    if bounded == "states":
+        bounds = [Bound(0, x0[0] - 0.05, x0[0] + 0.05, "tight"), Bound(n - 1, -np.inf, 0.5, "one-sided")]
+    else:
+        bounds = [Bound(0, -0.3, 0.3, "u", "control"), Bound(robot.m - 1, -0.02, 0.05, "tau", "torque")]
     problem = Problem(robot, x0, x0, FourierBasis(3, 1.0), bounds,
                       settings=SolverSettings(steps=60, integrator=integrator))
     compiled = problem.end_point_map()

@@ -52,7 +52,7 @@ def decoupled_problem():
 
 
 def test_a_passive_joint_the_coupling_cannot_move_is_refused_by_name():
-    with pytest.raises(ModelError, match=r"rank 2 of 4.*roll\.position.*roll\.velocity.*joint\(s\) roll"):
+    with pytest.raises(ModelError, match=r"rank 2 of 4.*roll\.position.*roll\.velocity.*\(roll\)"):
         plan(decoupled_problem())
 
 

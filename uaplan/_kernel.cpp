@@ -70,6 +70,12 @@ class Kernel {
     nb_ = static_cast<Index>(idx_b.size());
     damping_b_.resize(nb_);
     for (Index k = 0; k < nb_; ++k) damping_b_[k] = damping[idx_b[k]];
+    damping_a_.resize(m_);
+    for (Index k = 0; k < m_; ++k) damping_a_[k] = damping[idx_a[k]];
+    tau_.resize(m_);
+    dtau_dx_ = Matrix::Zero(m_, n_);
+    dtau_du_ = Matrix::Zero(m_, m_);
+    Maa_.resize(m_, m_);
     q_ = Vector::Zero(model_.nq);
     acc_ = Vector::Zero(nv_);
     theta_.resize(nv_);
@@ -90,8 +96,10 @@ class Kernel {
 
   Index state_dim() const { return n_; }
 
-  // x' and, when jacobian, A = d(f + G u)/dx and B = G, into A_ and B_.
-  void dynamics(const Vector& x, const Vector& u, Vector& dx, bool jacobian) {
+  // x' and, when jacobian, A = d(f + G u)/dx and B = G, into A_ and B_.  With torque, also the
+  // actuator torques tau of (3) into tau_ and, when jacobian, d tau/dx and d tau/du (see
+  // ControlSystem.torque_and_jacobians).
+  void dynamics(const Vector& x, const Vector& u, Vector& dx, bool jacobian, bool torque = false) {
     for (Index i = 0; i < nv_; ++i) {
       theta_[i] = x[pos_in_x_[i]];
       v_[i] = x[vel_in_x_[i]];
@@ -118,6 +126,15 @@ class Kernel {
     factor_.compute(Mbb_);
     ddq_b_ = -factor_.solve(rhs_);
     const Vector& ddq_b = ddq_b_;
+    if (torque) {
+      // h = M[:, a] u + N, so tau_a = h_a + M_ab ddq_b + eps_a dq_a; M_ab = M_ba^T
+      for (Index k = 0; k < m_; ++k) {
+        tau_[k] = h[idx_a_[k]] + damping_a_[k] * v_[idx_a_[k]];
+        for (Index r = 0; r < nb_; ++r) tau_[k] += Mba_(r, k) * ddq_b[r];
+        if (jacobian)
+          for (Index c = 0; c < m_; ++c) Maa_(k, c) = data_.M(idx_a_[k], idx_a_[c]);
+      }
+    }
     dx.resize(n_);
     for (Index k = 0; k < m_; ++k) {
       dx[k] = x[m_ + k];
@@ -148,17 +165,39 @@ class Kernel {
       }
       for (Index c = 0; c < m_; ++c) B_(row, c) = sol(r, 2 * nv_ + c);
     }
+    if (!torque) return;
+    for (Index k = 0; k < m_; ++k) {
+      const Index a = idx_a_[k];
+      for (Index c = 0; c < nv_; ++c) {
+        double dq = data_.dtau_dq(a, c), dv = data_.dtau_dv(a, c);
+        for (Index r = 0; r < nb_; ++r) {
+          dq += Mba_(r, k) * sol(r, c);
+          dv += Mba_(r, k) * sol(r, nv_ + c);
+        }
+        dtau_dx_(k, pos_in_x_[c]) = dq;
+        dtau_dx_(k, vel_in_x_[c]) = dv;
+      }
+      dtau_dx_(k, vel_in_x_[a]) += damping_a_[k];
+      for (Index c = 0; c < m_; ++c) {
+        double du = Maa_(k, c);
+        for (Index r = 0; r < nb_; ++r) du += Mba_(r, k) * sol(r, 2 * nv_ + c);
+        dtau_du_(k, c) = du;
+      }
+    }
   }
 
   // Explicit Runge-Kutta over `steps` steps; see EndPointMap._integrate for the meaning.
   py::tuple integrate(const Matrix& U, const Matrix& phi, const Matrix& a, const Vector& b, double h,
-                      const Vector& x0, const IndexVector& pen_index, const Vector& lower,
-                      const Vector& upper, double beta, bool jacobian) {
+                      const Vector& x0, const std::vector<int>& pen_kind, const IndexVector& pen_index,
+                      const Vector& lower, const Vector& upper, double beta, bool jacobian) {
     const Index stages = b.size();
     const Index steps = U.rows() / stages;
     const Index nf = phi.cols();
     const Index s = m_ * nf;
     const Index nbounds = static_cast<Index>(pen_index.size());
+    bool torque = false;  // kinds: 0 state, 1 control, 2 torque (constraints.KINDS)
+    for (int kind : pen_kind) torque = torque || kind == 2;
+    Vector grad_u(m_);
     Matrix X(steps + 1, n_);
     X.setConstant(std::numeric_limits<double>::quiet_NaN());
     Vector x = x0;
@@ -184,8 +223,8 @@ class Kernel {
         }
         const Index row = k * stages + i;
         u = U.row(row).transpose();
-        dynamics(xs, u, ks[i], jacobian);
         const double w = b[i];
+        dynamics(xs, u, ks[i], jacobian, torque && w != 0.0);
         if (jacobian) {
           Matrix& dk = dks[i];
           dk.noalias() = A_ * Ss;
@@ -202,14 +241,30 @@ class Kernel {
           if (nbounds) {
             double value = 0.0;
             grad.setZero();
+            grad_u.setZero();
             for (Index p = 0; p < nbounds; ++p) {
-              const double xi = xs[pen_index[p]];
-              const double up = beta * (xi - upper[p]), lo = beta * (lower[p] - xi);
+              const Index idx = pen_index[p];
+              const double z = pen_kind[p] == 0 ? xs[idx] : pen_kind[p] == 1 ? u[idx] : tau_[idx];
+              const double up = beta * (z - upper[p]), lo = beta * (lower[p] - z);
               value += (softplus(up) + softplus(lo)) / beta;
-              grad[pen_index[p]] += sigmoid(up) - sigmoid(lo);
+              if (!jacobian) continue;
+              const double dz = sigmoid(up) - sigmoid(lo);
+              if (pen_kind[p] == 0) {
+                grad[idx] += dz;
+              } else if (pen_kind[p] == 1) {
+                grad_u[idx] += dz;
+              } else {
+                grad.noalias() += dz * dtau_dx_.row(idx).transpose();
+                grad_u.noalias() += dz * dtau_du_.row(idx).transpose();
+              }
             }
             pen += w * value;
-            if (jacobian) dpen.noalias() += w * (Ss.transpose() * grad);
+            if (jacobian) {
+              dpen.noalias() += w * (Ss.transpose() * grad);
+              // du/dlambda = P(t): control c's block is phi(t)^T
+              for (Index c = 0; c < m_; ++c)
+                if (grad_u[c] != 0.0) dpen.segment(c * nf, nf) += (w * grad_u[c]) * phi.row(row).transpose();
+            }
           }
         }
       }
@@ -231,8 +286,9 @@ class Kernel {
   IndexVector idx_a_, idx_b_, pos_in_x_, vel_in_x_, idx_q_;
   std::vector<int> kinds_;
   Index nv_ = 0, n_ = 0, m_ = 0, nb_ = 0;
-  Vector damping_b_, q_, acc_, theta_, v_;
-  Matrix A_, B_;
+  Vector damping_b_, damping_a_, q_, acc_, theta_, v_, tau_;
+  Matrix A_, B_, dtau_dx_, dtau_du_;
+  Eigen::MatrixXd Maa_;
   Eigen::MatrixXd Mbb_, Mba_, R_, sol_;
   Vector rhs_, ddq_b_;
   Eigen::LDLT<Eigen::MatrixXd> factor_;

@@ -133,3 +133,25 @@ class ControlSystem:
         acc[r.idx_b] = ddq_b
         tau = pin.rnea(self._model, self._data, q, v, acc)
         return tau[r.idx_a] + r.damping_a * v[r.idx_a]
+
+    def torque_and_jacobians(self, x: np.ndarray, u: np.ndarray):
+        """tau of (3) with d tau/dx (m, 2n) and d tau/du (m, m), for torque bounds.
+
+        tau = rnea_a(q, v, (u, ddq_b)) + eps_a dq_a with ddq_b(x, u) of (4), so
+        d tau = drnea_a/d(q, v) + M_ab d ddq_b + M_aa du, with d ddq_b the rows of A and B.
+        """
+        r = self.robot
+        dx, A, B = self.dynamics_and_jacobians(x, u)  # leaves acc = (u, ddq_b)
+        theta, v = r.split(x)
+        q = r.configuration(theta)
+        dtau_dq, dtau_dv, M = pin.computeRNEADerivatives(self._model, self._data, q, v, self._acc)
+        tau = pin.rnea(self._model, self._data, q, v, self._acc)[r.idx_a] + r.damping_a * v[r.idx_a]
+        M = np.triu(M) + np.triu(M, 1).T
+        M_ab = M[np.ix_(r.idx_a, r.idx_b)]
+        dtau_dx = np.zeros((r.m, self.state_dim))
+        dtau_dx[:, r.pos_in_x] = dtau_dq[r.idx_a]
+        dtau_dx[:, r.vel_in_x] = dtau_dv[r.idx_a]
+        dtau_dx[:, r.x_va] += np.diag(r.damping_a)
+        dtau_dx += M_ab @ A[r.x_vb]
+        dtau_du = M[np.ix_(r.idx_a, r.idx_a)] + M_ab @ B[r.x_vb]
+        return tau, dtau_dx, dtau_du

@@ -3,7 +3,7 @@
 The extended state (x, x_pen, x_reg) follows
 
     x'     = f(x) + G(x) P(t) lambda,
-    x_pen' = sum of smooth plus penalties (10),
+    x_pen' = sum of smooth plus penalties (10) on x, u and the torques tau(x, u),
     x_reg' = r(x) = x^T x                  (11),
 
 integrated with a fixed-step explicit Runge-Kutta scheme (RK4 by default) over ``steps`` steps.
@@ -115,7 +115,8 @@ class EndPointMap:
             self._compiled_args = (
                 self._phi.reshape(self.steps * stages, basis.n_functions),
                 np.ascontiguousarray(integrator.a), np.asarray(integrator.b), self.h, self.x0,
-                [int(i) for i in penalty.index], penalty.lower, penalty.upper, penalty.beta,
+                [int(k) for k in penalty.kind], [int(i) for i in penalty.index], penalty.lower, penalty.upper,
+                penalty.beta,
             )
 
     def controls(self, lam: np.ndarray) -> np.ndarray:
@@ -151,6 +152,10 @@ class EndPointMap:
         h, n, s = self.h, self.n, self.parameter_size
         m, nf = self.m, self.basis.n_functions
         system, penalty = self.system, self.penalty
+
+        def torque(x, u):  # (tau, dtau/dx, dtau/du) where torque bounds need them
+            return system.torque_and_jacobians(x, u) if penalty.needs_torque else (None, None, None)
+
         # (stage, weight, [(j, h a_ij)]) with the step size folded in once
         scheme = [(i, w, [(j, h * a) for j, a in c]) for i, (w, c) in enumerate(zip(self._weights, self._couplings))]
         U = self.controls(lam)
@@ -181,15 +186,17 @@ class EndPointMap:
                             dS_sum += w * dki
                             dreg += (2.0 * w) * (xs @ Ss)
                             if penalty:
-                                pv, pg = penalty.value_and_gradient(xs)
+                                pv, gx, gu = penalty.value_and_gradient(xs, Uk[i], *torque(xs, Uk[i]))
                                 pen += w * pv
-                                dpen += w * (pg @ Ss)
+                                # du/dlambda = P(t): control c's block is phi(t)^T
+                                dpen += w * (gx @ Ss + (gu[:, None] * phik[i][None, :]).ravel())
                     else:
                         for j, ha in coupling:
                             xs = xs + ha * ks[j]
                         ki = system.dynamics(xs, Uk[i])
                         if w and penalty:
-                            pen += w * penalty.value(xs)
+                            tau = system.torque(xs, Uk[i]) if penalty.needs_torque else None
+                            pen += w * penalty.value(xs, Uk[i], tau)
                     ks.append(ki)
                     if w:
                         dx_sum += w * ki

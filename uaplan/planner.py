@@ -51,6 +51,7 @@ import numpy as np
 
 from .end_point_map import Trajectory
 from .errors import ModelError
+from .goals import StateGoal
 from .problem import Problem
 from .result import PlanResult, Status
 from .verification import verify
@@ -81,8 +82,8 @@ class Iteration(NamedTuple):
         penalty: x_pen(T).
         step: Step factor alpha taken (0 for lambda0).
         trials: End-point evaluations the step search needed.
-        bound_margin: Smallest distance to a bound on the RK4 grid (negative when violated;
-            ``inf`` without bounds).
+        bound_margin: Smallest distance to a bound on the integration grid (torques on 101 of its
+            points; negative when violated; ``inf`` without bounds).
     """
 
     iteration: int
@@ -112,16 +113,19 @@ class ImbalancedJacobianPlanner:
 
     # ----------------------------------------------------------------------------------------
     def error(self, trajectory: Trajectory) -> np.ndarray:
-        """Extended-system error e of Eq. (12), with the penalty row in log form."""
-        e = trajectory.final_state - self.problem.goal
+        """Extended-system error e of Eq. (12), with the penalty row in log form.
+
+        Its first rows are the goal's k(x(T)) - y_d (for a state goal x(T) - x_d)."""
+        e = self.problem.target.error(trajectory.final_state)
         if self._has_bounds:
             excess = trajectory.penalty / self._target
             e = np.append(e, math.log(excess) if excess > 1.0 else 0.0)
         return e
 
     def jacobian(self, trajectory: Trajectory) -> np.ndarray:
-        """Regularized-system Jacobian J of Eq. (18); the penalty row only near a bound."""
-        J = trajectory.jacobian
+        """Regularized-system Jacobian J of Eq. (18), dk/dx dx(T)/dlambda for the goal's rows; the
+        penalty row only near a bound."""
+        J = self.problem.target.jacobian(trajectory.final_state) @ trajectory.jacobian
         if self._has_bounds and trajectory.penalty > ROW_ACTIVATION * self._target:
             rho = self.settings.regularization * self._target
             row = trajectory.penalty_gradient + rho * trajectory.regularization_gradient
@@ -168,7 +172,7 @@ class ImbalancedJacobianPlanner:
         if not trajectory.finite:
             status = Status.DIVERGED
         else:
-            check_gram_rank(problem, trajectory.jacobian)
+            check_gram_rank(problem, trajectory.jacobian, trajectory.final_state)
             status = Status.MAX_ITERATIONS
             e = self.error(trajectory)
             norms.append(float(np.linalg.norm(e)))
@@ -199,9 +203,21 @@ class ImbalancedJacobianPlanner:
 
     def _report(self, iteration: int, norm: float, trajectory: Trajectory, alpha: float, trials: int) -> None:
         if self.callback is not None:
-            end_point_error = float(np.linalg.norm(trajectory.final_state - self.problem.goal))
-            margin = min((b.margin(trajectory.x[:, b.index]) for b in self.problem.bounds), default=math.inf)
+            end_point_error = float(np.linalg.norm(self.problem.target.error(trajectory.final_state)))
+            margin = min((b.margin(self._bounded_values(b, trajectory)) for b in self.problem.bounds),
+                         default=math.inf)
             self.callback(Iteration(iteration, norm, end_point_error, trajectory.penalty, alpha, trials, margin))
+
+
+    #: Grid points at which the progress report evaluates torques (they cost a dynamics call each).
+    _TORQUE_SAMPLES = 101
+
+    def _bounded_values(self, bound, trajectory: Trajectory) -> np.ndarray:
+        if bound.kind != "torque":
+            return bound.values(trajectory.x, trajectory.u)
+        pick = np.unique(np.linspace(0, len(trajectory.t) - 1, self._TORQUE_SAMPLES).astype(int))
+        system = self.problem.system
+        return np.array([system.torque(trajectory.x[k], trajectory.u[k]) for k in pick])[:, bound.index]
 
 
 def gram_rank(jacobian: np.ndarray) -> tuple[int, np.ndarray]:
@@ -212,18 +228,23 @@ def gram_rank(jacobian: np.ndarray) -> tuple[int, np.ndarray]:
     return rank, U[:, rank:]
 
 
-def check_gram_rank(problem: Problem, jacobian: np.ndarray) -> None:
-    """Refuse, naming the joints, a lambda0 along which the Gram matrix (9) is rank-deficient."""
-    n = problem.robot.state_dim
-    rank, lost_directions = gram_rank(jacobian)
+def check_gram_rank(problem: Problem, jacobian: np.ndarray, end_point: np.ndarray) -> None:
+    """Refuse, naming the joints, a lambda0 along which the Gram matrix (9) is rank-deficient.
+
+    ``jacobian`` is dx(T)/dlambda; the rank is that of the goal's rows, dk/dx dx(T)/dlambda.
+    """
+    target = problem.target
+    output = jacobian if isinstance(target, StateGoal) else target.jacobian(end_point) @ jacobian
+    n = target.dim
+    rank, lost_directions = gram_rank(output)
     if rank < n:
-        labels = problem.robot.state_labels
+        labels = target.labels
         weight = np.linalg.norm(lost_directions, axis=1)  # how much of each component is lost
         lost = [labels[i] for i in range(n) if weight[i] > 0.3]
-        joints = sorted({label.split(".")[0] for label in lost})
+        names = sorted({label.split(".")[0] for label in lost})
         raise ModelError(
             f"{problem.robot.source}: the Gram matrix (9) along lambda0 has rank {rank} of {n}: the inertial "
-            f"coupling cannot move {', '.join(lost)} (joint(s) {', '.join(joints)}) from this start; "
+            f"coupling cannot move {', '.join(lost)} ({', '.join(names)}) from this start; "
             "check the passive joints' axes and masses, or try another control.initial, basis or horizon"
         )
 

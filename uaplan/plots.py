@@ -37,20 +37,21 @@ def _save(fig, out_dir: str, name: str) -> str:
 
 
 def plot_bounds(problem: Problem, result, out_dir: str) -> str | None:
-    """Each bounded state against time with its limits dotted (figs. 3 and 7)."""
+    """Each bounded quantity (state, control or torque) against time with its limits dotted
+    (figs. 3 and 7)."""
     if not problem.bounds:
         return None
     plt = _pyplot()
     fig, axes = plt.subplots(len(problem.bounds), 1, figsize=(7, 2.6 * len(problem.bounds)), squeeze=False)
     for ax, bound in zip(axes[:, 0], problem.bounds):
-        ax.plot(result.t, result.x[:, bound.index], color="C0", label=bound.label)
+        ax.plot(result.t, bound.values(result.x, result.u, result.tau), color="C0", label=bound.label)
         for limit in (bound.lower, bound.upper):
             if np.isfinite(limit):
                 ax.axhline(limit, color="k", linestyle=":", linewidth=1.2)
         ax.set_ylabel(bound.label)
         ax.grid(alpha=0.3)
     axes[-1, 0].set_xlabel("t [s]")
-    axes[0, 0].set_title("bounded states (limits dotted)")
+    axes[0, 0].set_title("bounded quantities (limits dotted)")
     return _save(fig, out_dir, "bounds.png")
 
 
@@ -67,7 +68,7 @@ def plot_states(problem: Problem, result, out_dir: str) -> str:
         ax.plot(result.t, result.x[:, i], color="C0")
         ax.plot(result.t[[0, -1]], [problem.start[i], problem.goal[i]], "o", color="C3", markersize=4)
         for bound in problem.bounds:
-            if bound.index == i:
+            if bound.kind == "state" and bound.index == i:
                 for limit in (bound.lower, bound.upper):
                     if np.isfinite(limit):
                         ax.axhline(limit, color="k", linestyle=":", linewidth=1.2)
@@ -88,6 +89,11 @@ def plot_controls(problem: Problem, result, out_dir: str) -> str:
     for k, joint in enumerate(problem.robot.active_joints):
         top.plot(result.t, result.u[:, k], label=joint.name)
         bottom.plot(result.t, result.tau[:, k], label=joint.name)
+    for bound in problem.bounds:
+        ax = {"control": top, "torque": bottom}.get(bound.kind)
+        for limit in (bound.lower, bound.upper) if ax is not None else ():
+            if np.isfinite(limit):
+                ax.axhline(limit, color=f"C{bound.index}", linestyle=":", linewidth=1.2)
     top.set_ylabel("u = active acceleration")
     bottom.set_ylabel("tau (force / torque)")
     bottom.set_xlabel("t [s]")

@@ -18,6 +18,7 @@ from .constraints import Bound, Penalty
 from .control_system import ControlSystem
 from .end_point_map import EndPointMap
 from .errors import TaskError
+from .goals import Goal, StateGoal
 from .integrators import INTEGRATORS
 from .kernel import KERNELS, compiled_available
 from .robot import Robot
@@ -96,12 +97,16 @@ class SolverSettings:
 class Problem:
     """Drive ``robot`` from ``start`` to ``goal`` in time ``horizon`` inside ``bounds``.
 
+    ``target`` is the goal as an output map (:class:`~uaplan.goals.Goal`): for a state goal a
+    :class:`~uaplan.goals.StateGoal` of ``goal``.
+
     Args:
         robot: The robot with its passive joints.
         start: Initial state x0 = (q_a, dq_a, q_b, dq_b) (2n,).
-        goal: Desired state x_d (2n,).
+        goal: Desired state x_d (2n,), or a :class:`~uaplan.goals.Goal` such as a
+            :class:`~uaplan.goals.FrameGoal` (a frame's position in the world).
         basis: Control basis P(t); its horizon is the time horizon T [s].
-        bounds: State bounds (6).
+        bounds: Bounds (6) on states, controls and torques.
         initial: Initial parameters lambda0 (s,); default: the coefficients of u = 1 on every
             active joint (for the Fourier basis the paper's lambda0 = (1, 0, ..., 0) per joint).
         settings: Solver settings.
@@ -118,12 +123,23 @@ class Problem:
     def __post_init__(self):
         n = self.robot.state_dim
         self.start = self._state("start", self.start, n)
-        self.goal = self._state("goal", self.goal, n)
+        if isinstance(self.goal, Goal):
+            self.target = self.goal
+        else:
+            self.goal = self._state("goal", self.goal, n)
+            self.target = StateGoal(self.robot, self.goal)
+        goal_state = self.goal if isinstance(self.target, StateGoal) else None
         self.bounds = tuple(self.bounds)
         for i, b in enumerate(self.bounds):
-            if not 0 <= b.index < n:
-                raise TaskError(f"bounds[{i}]", b, f"state index must be in [0, {n})")
-            for which, x in (("start", self.start), ("goal", self.goal)):
+            size = n if b.kind == "state" else self.robot.m
+            if not 0 <= b.index < size:
+                what = "state index" if b.kind == "state" else f"{b.kind} bound: active joint index"
+                raise TaskError(f"bounds[{i}]", b, f"{what} must be in [0, {size})")
+            if b.kind != "state":
+                continue  # u and tau depend on lambda: held or not is the planner's to find
+            for which, x in (("start", self.start), ("goal", goal_state)):
+                if x is None:
+                    continue
                 if not b.lower < x[b.index] < b.upper:
                     raise TaskError(
                         f"bounds[{i}]",
@@ -147,7 +163,7 @@ class Problem:
         lam.setflags(write=False)
         self.initial = lam
         self.system = ControlSystem(self.robot)
-        self.penalty = Penalty(self.bounds, self.settings.beta, n)
+        self.penalty = Penalty(self.bounds, self.settings.beta, n, self.robot.m)
         self.robot.check_inertia(self.start)
 
     @staticmethod

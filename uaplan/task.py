@@ -20,12 +20,16 @@ import numpy as np
 from .basis import BASES, ControlBasis, FourierBasis, LegendreBasis
 from .constraints import Bound
 from .errors import MISSING, ModelError, TaskError
+from .goals import FrameGoal
 from .problem import Problem, SolverSettings
 from .robot import EXAMPLE_ROBOT_DATA_PREFIX, Robot, load_model
 
 TOP_KEYS = ("robot", "horizon", "start", "goal", "bounds", "control", "solver")
 ROBOT_KEYS = ("urdf", "passive", "friction", "gravity")
-BOUND_KEYS = ("joint", "quantity", "lower", "upper")
+FRAME_GOAL_KEYS = ("frame", "position", "point", "axes", "rest")
+BOUND_KEYS = ("joint", "quantity", "lower", "upper", "urdf_limit")
+#: Bounded quantities: state components, and the active joints' accelerations u and torques tau.
+QUANTITIES = {"position": "state", "velocity": "state", "acceleration": "control", "torque": "torque"}
 CONTROL_KEYS = ("basis", *(cls.size_key for cls in BASES.values()), "initial")
 SOLVER_KEYS = tuple(SolverSettings.__dataclass_fields__)
 INTEGER_SOLVER_KEYS = ("max_iterations", "steps")
@@ -177,7 +181,7 @@ def task_from_mapping(data: Any, base_dir: str = ".", path: str | None = None) -
     horizon = _positive(_required(data, "horizon", "horizon"), "horizon")
 
     start = _state(robot, _required(data, "start", "start"), "start")
-    goal = _state(robot, _required(data, "goal", "goal"), "goal")
+    goal = _goal(robot, _required(data, "goal", "goal"))
 
     settings = _settings(data.get("solver"))
     bounds = _bounds(robot, data.get("bounds"))
@@ -227,6 +231,47 @@ def _state(robot: Robot, spec: Any, key: str) -> np.ndarray:
     return x
 
 
+def _goal(robot: Robot, spec: Any) -> np.ndarray | FrameGoal:
+    """A state (every joint's [position, velocity]) or a frame goal (``frame:`` key)."""
+    if not (isinstance(spec, Mapping) and "frame" in spec):
+        return _state(robot, spec, "goal")
+    spec = _mapping(spec, "goal", FRAME_GOAL_KEYS)
+    frame = spec["frame"]
+    if not isinstance(frame, str) or not robot.model.existFrame(frame):
+        names = sorted({f.name for f in robot.model.frames if f.name != "universe"})
+        raise TaskError("goal.frame", frame, f"no such frame in the URDF (frames: {', '.join(names)})")
+
+    def vector(name, default=None):
+        value = spec.get(name, default)
+        if value is None:
+            raise TaskError(f"goal.{name}", MISSING, "is required: the target [x, y, z] in the world [m]")
+        if not isinstance(value, list) or len(value) != 3:
+            raise TaskError(f"goal.{name}", value, "must be three numbers [x, y, z] [m]")
+        return [parse_number(v, f"goal.{name}[{i}]") for i, v in enumerate(value)]
+
+    position = vector("position")
+    point = vector("point", [0, 0, 0])
+    axes = spec.get("axes", "xyz")
+    if isinstance(axes, list):
+        axes = "".join(str(a) for a in axes)
+    if not isinstance(axes, str) or not axes or any(a not in "xyz" for a in axes) or len(set(axes)) != len(axes):
+        raise TaskError("goal.axes", spec.get("axes"), "must be distinct world axes among x, y, z, e.g. [x, z]")
+    rest = spec.get("rest", "none")
+    if rest == "none":
+        rest = []
+    elif rest == "passive":
+        rest = [j.name for j in robot.passive_joints]
+    elif rest == "all":
+        rest = robot.joint_names
+    elif isinstance(rest, list) and all(isinstance(r, str) for r in rest):
+        for i, name in enumerate(rest):
+            if name not in robot.joint_names:
+                raise TaskError(f"goal.rest[{i}]", name, f"joint not in the URDF (joints: {', '.join(robot.joint_names)})")
+    else:
+        raise TaskError("goal.rest", rest, "must be none, passive, all or a list of joint names")
+    return FrameGoal(robot, frame, position, point, axes, rest)
+
+
 def _bounds(robot: Robot, spec: Any) -> list[Bound]:
     if spec is None:
         return []
@@ -237,19 +282,60 @@ def _bounds(robot: Robot, spec: Any) -> list[Bound]:
         key = f"bounds[{i}]"
         item = _mapping(item, key, BOUND_KEYS)
         joint = _required(item, "joint", f"{key}.joint")
-        if joint not in robot.joint_names:
-            raise TaskError(f"{key}.joint", joint, f"joint not in the URDF (joints: {', '.join(robot.joint_names)})")
         quantity = _required(item, "quantity", f"{key}.quantity")
-        if quantity not in ("position", "velocity"):
-            raise TaskError(f"{key}.quantity", quantity, "must be 'position' or 'velocity'")
-        if "lower" not in item and "upper" not in item:
-            raise TaskError(key, dict(item), "needs 'lower', 'upper' or both")
-        lower = parse_number(item["lower"], f"{key}.lower") if item.get("lower") is not None else -math.inf
-        upper = parse_number(item["upper"], f"{key}.upper") if item.get("upper") is not None else math.inf
-        if not lower < upper:
-            raise TaskError(f"{key}.lower", item.get("lower"), f"must be < upper = {item.get('upper')}")
-        bounds.append(Bound(robot.state_index(joint, quantity), lower, upper, f"{joint}.{quantity}"))
+        if quantity not in QUANTITIES:
+            raise TaskError(f"{key}.quantity", quantity, f"must be one of {', '.join(QUANTITIES)}")
+        kind = QUANTITIES[quantity]
+        if joint == "all" and "all" not in robot.joint_names:
+            joints = robot.active_joints if kind != "state" else robot.joints
+        elif joint in robot.joint_names:
+            joints = [robot.joint(joint)]
+            if kind != "state" and joints[0].passive:
+                raise TaskError(f"{key}.joint", joint, f"is passive: only active joints have a {quantity} to bound "
+                                f"(active: {', '.join(j.name for j in robot.active_joints)})")
+        else:
+            raise TaskError(f"{key}.joint", joint,
+                            f"joint not in the URDF (joints: {', '.join(robot.joint_names)}; or 'all')")
+        from_urdf = item.get("urdf_limit", False)
+        if not isinstance(from_urdf, bool):
+            raise TaskError(f"{key}.urdf_limit", from_urdf, "must be true or false")
+        if from_urdf and ("lower" in item or "upper" in item):
+            raise TaskError(f"{key}.urdf_limit", from_urdf, "takes the limits from the URDF: give it or lower/upper, not both")
+        if not from_urdf and "lower" not in item and "upper" not in item:
+            raise TaskError(key, dict(item), "needs 'lower', 'upper' or both (or urdf_limit: true)")
+        for j in joints:
+            if from_urdf:
+                lower, upper = _urdf_limits(robot, j, quantity, f"{key}.urdf_limit")
+            else:
+                lower = parse_number(item["lower"], f"{key}.lower") if item.get("lower") is not None else -math.inf
+                upper = parse_number(item["upper"], f"{key}.upper") if item.get("upper") is not None else math.inf
+                if not lower < upper:
+                    raise TaskError(f"{key}.lower", item.get("lower"), f"must be < upper = {item.get('upper')}")
+            if kind == "state":
+                index = robot.state_index(j.name, quantity)
+            else:
+                index = robot.active_joints.index(j)
+            bounds.append(Bound(index, lower, upper, f"{j.name}.{quantity}", kind))
     return bounds
+
+
+def _urdf_limits(robot: Robot, joint, quantity: str, key: str) -> tuple[float, float]:
+    """The URDF's <limit> of a joint: lower/upper for positions, +-velocity, +-effort."""
+    model = robot.model
+    if quantity == "position":
+        if joint.kind == "continuous":
+            raise TaskError(key, True, f"joint {joint.name!r} is continuous: its URDF has no position limits")
+        lower, upper = float(model.lowerPositionLimit[joint.idx_q]), float(model.upperPositionLimit[joint.idx_q])
+    elif quantity == "acceleration":
+        raise TaskError(key, True, "a URDF has no acceleration limits; give lower/upper")
+    else:
+        limit = float((model.velocityLimit if quantity == "velocity" else model.effortLimit)[joint.idx_v])
+        lower, upper = -limit, limit
+    if not (math.isfinite(lower) and math.isfinite(upper) and lower < upper):
+        tag = {"position": "lower/upper", "velocity": "velocity", "torque": "effort"}[quantity]
+        raise TaskError(key, True, f"joint {joint.name!r} has no usable <limit {tag}> in the URDF "
+                                   f"(read [{lower:g}, {upper:g}])")
+    return lower, upper
 
 
 def _control(robot: Robot, spec: Any, horizon: float) -> tuple[ControlBasis, np.ndarray | None]:

@@ -2,7 +2,8 @@
 
 The continuous control u(t) = P(t) lambda is applied to the system (5) with scipy's adaptive
 DOP853 at tight tolerances; the terminal error and each bound's worst value are measured on that
-trajectory, sampled densely.  This report, not the penalty, tells whether a plan is real.
+trajectory, sampled densely (controls and torques bounds on the same samples, the torques by the
+feedback law (3)).  This report, not the penalty, tells whether a plan is real.
 """
 
 from __future__ import annotations
@@ -53,7 +54,7 @@ class Verification(NamedTuple):
     Attributes:
         t: Sample times (K,) [s].
         x: Re-simulated states at the samples (K, 2n).
-        terminal_error: ||x(T) - x_d|| of the re-simulation.
+        terminal_error: ||k(x(T)) - y_d|| of the re-simulation (||x(T) - x_d|| for a state goal).
         bounds: One :class:`BoundReport` per bound.
         success: Whether the integrator reached T.
         message: The integrator's message.
@@ -104,6 +105,10 @@ def verify(problem, lam: np.ndarray) -> Verification:
         return Verification(t, np.full((t.size, n), np.nan), np.inf, nan_bounds, False, sol.message)
     x = sol.sol(t).T
     x[-1] = sol.y[:, -1]
-    terminal_error = float(np.linalg.norm(sol.y[:, -1] - problem.goal))
-    bounds = tuple(report_bound(b, x[:, b.index]) for b in problem.bounds)
+    terminal_error = float(np.linalg.norm(problem.target.error(sol.y[:, -1])))
+    u = basis.values(t) @ coefficients.T
+    tau = None
+    if any(b.kind == "torque" for b in problem.bounds):
+        tau = np.array([system.torque(xk, uk) for xk, uk in zip(x, u)])
+    bounds = tuple(report_bound(b, b.values(x, u, tau)) for b in problem.bounds)
     return Verification(t, x, terminal_error, bounds, True, sol.message)

@@ -1,0 +1,139 @@
+"""What the end point must reach: the output map y = k(x(T)) and its Jacobian.
+
+The endogenous-configuration method drives any output of the end point to its target: the
+iteration (19) works on e = k(x(T)) - y_d with J = dk/dx dx(T)/dlambda.
+
+* :class:`StateGoal` - the paper's goal, a full state x_d: k(x) = x.
+* :class:`FrameGoal` - a point of a URDF frame at a world position (some or all of x, y, z),
+  optionally with joints at rest: k(x) = (p(q)[axes], dq[rest]).  p and dp/dq come from
+  Pinocchio's frame kinematics and frame Jacobian.
+"""
+
+from __future__ import annotations
+
+import abc
+from typing import Sequence
+
+import numpy as np
+import numpy.typing as npt
+import pinocchio as pin
+
+from .errors import ModelError
+from .robot import Robot
+
+AXES = "xyz"
+
+
+class Goal(abc.ABC):
+    """An output map y = k(x) with its target; e = k(x) - y_d."""
+
+    @property
+    @abc.abstractmethod
+    def dim(self) -> int:
+        """Number of rows of e."""
+
+    @abc.abstractmethod
+    def error(self, x: np.ndarray) -> np.ndarray:
+        """e = k(x) - y_d."""
+
+    @abc.abstractmethod
+    def jacobian(self, x: np.ndarray) -> np.ndarray:
+        """dk/dx (dim, 2n)."""
+
+    @property
+    @abc.abstractmethod
+    def labels(self) -> list[str]:
+        """A name per row of e."""
+
+
+class StateGoal(Goal):
+    """The end point must be the state x_d (the paper's goal)."""
+
+    def __init__(self, robot: Robot, state: npt.ArrayLike):
+        self.robot = robot
+        self.state = np.array(state, dtype=float)
+        self.state.setflags(write=False)
+
+    @property
+    def dim(self) -> int:
+        return self.state.size
+
+    def error(self, x: np.ndarray) -> np.ndarray:
+        return np.asarray(x, float) - self.state
+
+    def jacobian(self, x: np.ndarray) -> np.ndarray:
+        return np.eye(self.state.size)
+
+    @property
+    def labels(self) -> list[str]:
+        return list(self.robot.state_labels)
+
+
+class FrameGoal(Goal):
+    """A point of a frame at a world position at t = T, some joints optionally at rest.
+
+    Args:
+        robot: The robot.
+        frame: Name of a frame of the model (a URDF link or joint).
+        position: Target world position [m] (3,); only the ``axes`` entries are used.
+        point: The point in the frame's coordinates [m] (default its origin).
+        axes: World axes the target constrains, e.g. ``"xz"`` for a robot moving in the x-z plane.
+        rest: Joints whose velocity must be 0 at T.
+    """
+
+    def __init__(self, robot: Robot, frame: str, position: npt.ArrayLike, point: npt.ArrayLike = (0.0, 0.0, 0.0),
+                 axes: str = AXES, rest: Sequence[str] = ()):
+        model = robot.model
+        if not model.existFrame(frame):
+            names = sorted({f.name for f in model.frames if f.name != "universe"})
+            raise ModelError(f"{robot.source}: no frame {frame!r} (frames: {', '.join(names)})")
+        if not axes or any(a not in AXES for a in axes) or len(set(axes)) != len(axes):
+            raise ModelError(f"axes must be distinct letters of 'xyz', got {axes!r}")
+        self.robot = robot
+        self.frame = frame
+        self.frame_id = model.getFrameId(frame)
+        self.position = np.array(position, dtype=float).reshape(3)
+        self.point = np.array(point, dtype=float).reshape(3)
+        self.axes = axes
+        self._rows = [AXES.index(a) for a in axes]
+        self.rest = tuple(rest)
+        self._rest_index = [robot.state_index(name, "velocity") for name in self.rest]
+        self._data = model.createData()
+
+    @property
+    def dim(self) -> int:
+        return len(self._rows) + len(self._rest_index)
+
+    @property
+    def labels(self) -> list[str]:
+        return [f"{self.frame}.{a}" for a in self.axes] + [f"{name}.velocity" for name in self.rest]
+
+    def point_position(self, x: np.ndarray) -> np.ndarray:
+        """World position (3,) of the goal's point at state x."""
+        robot = self.robot
+        q = robot.configuration(robot.split(np.asarray(x, float))[0])
+        pin.framesForwardKinematics(robot.model, self._data, q)
+        return np.array(self._data.oMf[self.frame_id].act(self.point))
+
+    def error(self, x: np.ndarray) -> np.ndarray:
+        x = np.asarray(x, float)
+        p = self.point_position(x)
+        return np.concatenate(((p - self.position)[self._rows], x[self._rest_index]))
+
+    def jacobian(self, x: np.ndarray) -> np.ndarray:
+        robot = self.robot
+        x = np.asarray(x, float)
+        q = robot.configuration(robot.split(x)[0])
+        J6 = pin.computeFrameJacobian(robot.model, self._data, q, self.frame_id, pin.LOCAL_WORLD_ALIGNED)
+        offset = self._data.oMf[self.frame_id].rotation @ self.point
+        # the point moves with the frame's origin plus omega x offset
+        J = J6[:3] - pin.skew(offset) @ J6[3:]
+        out = np.zeros((self.dim, robot.state_dim))
+        out[: len(self._rows), robot.pos_in_x] = J[self._rows]  # d/dtheta: tangent = unwrapped angle
+        for row, index in enumerate(self._rest_index, start=len(self._rows)):
+            out[row, index] = 1.0
+        return out
+
+    def __repr__(self) -> str:
+        return (f"FrameGoal({self.frame!r}, position={self.position.tolist()}, point={self.point.tolist()}, "
+                f"axes={self.axes!r}, rest={list(self.rest)})")
