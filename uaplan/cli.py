@@ -22,8 +22,9 @@ from typing import Sequence
 import numpy as np
 
 from . import __version__
-from .errors import ResultFileError, UaplanError
-from .planner import Iteration, gram_rank, plan
+from .errors import ModelError, ResultFileError, UaplanError
+from .goals import StateGoal
+from .planner import Iteration, check_gram_rank, gram_rank, plan
 from .result import load_result
 from .task import Task, load_task
 
@@ -148,6 +149,10 @@ def describe(task: Task) -> str:
     lines.append(f"  gravity: {np.array2string(robot.gravity, precision=4)}")
     lines.append("  state x: " + ", ".join(f"x{i + 1} = {label}" for i, label in enumerate(robot.state_labels)))
     lines.append(f"horizon: {problem.horizon:g} s; basis: {problem.basis!r}; {problem.parameter_size} parameters")
+    if isinstance(problem.target, StateGoal):
+        lines.append("goal: the state " + np.array2string(problem.goal, precision=4))
+    else:
+        lines.append(f"goal: {problem.target!r}; rows of e: {', '.join(problem.target.labels)}")
     if problem.bounds:
         for b in problem.bounds:
             lines.append(f"bound: {b.lower:g} <= {b.label} <= {b.upper:g}")
@@ -164,18 +169,18 @@ def check_command(args: argparse.Namespace) -> int:
     task = load_task(args.task)
     problem = task.problem
     print(describe(task))
-    J = problem.end_point_map()(problem.initial, jacobian=True).jacobian
-    if not np.all(np.isfinite(J)):
+    trajectory = problem.end_point_map()(problem.initial, jacobian=True)
+    if not trajectory.finite:
         print("controllability: the motion for lambda0 is not finite; choose a smaller control.initial")
         return EXIT_FAILURE
-    singular = np.linalg.svd(J, compute_uv=False)
+    J = problem.target.jacobian(trajectory.final_state) @ trajectory.jacobian  # the goal's rows
     rank, _ = gram_rank(J)
-    n = problem.robot.state_dim
-    print(f"Gram matrix (9) along lambda0: rank {rank} of {n}; singular values of J: "
-          + ", ".join(f"{v:.3g}" for v in singular))
-    if rank < n:
-        print("controllability: lambda0 is singular: the inertial coupling cannot move the end point in every "
-              "direction from here (try another control.initial, more harmonics or another horizon)")
+    print(f"Gram matrix (9) along lambda0: rank {rank} of {problem.target.dim}; singular values of J: "
+          + ", ".join(f"{v:.3g}" for v in np.linalg.svd(J, compute_uv=False)))
+    try:
+        check_gram_rank(problem, trajectory.jacobian, trajectory.final_state)
+    except ModelError as e:
+        print(f"controllability: {e}")
         return EXIT_FAILURE
     print("ok: the task is valid and lambda0 is regular")
     return EXIT_SUCCESS

@@ -1,8 +1,8 @@
 """Seeing the robot move: meshcat playback and a self-contained HTML animation.
 
 The robot is drawn from the URDF's visual geometry through Pinocchio's meshcat visualizer; the goal
-posture is shown as a faded ghost.  Needs the ``meshcat`` package (a dependency) and starts its
-local server on 127.0.0.1.
+posture is shown as a faded ghost (a frame goal as a red sphere at its target).  Needs the
+``meshcat`` package (a dependency) and starts its local server on 127.0.0.1.
 """
 
 from __future__ import annotations
@@ -16,6 +16,7 @@ import numpy as np
 import pinocchio as pin
 
 from .errors import ModelError
+from .goals import StateGoal
 from .problem import Problem
 from .robot import resolve_urdf
 
@@ -23,6 +24,8 @@ from .robot import resolve_urdf
 FRAME_RATE = 30
 #: Opacity of the goal ghost.
 GHOST_ALPHA = 0.25
+#: Radius of the sphere marking a frame goal's target [m].
+TARGET_RADIUS = 0.03
 
 
 def _viewer():
@@ -54,6 +57,8 @@ def _visualizers(problem: Problem, urdf: str, viewer):
     moving = MeshcatVisualizer(robot.model, collision_model, visual_model)
     moving.initViewer(viewer=viewer)
     moving.loadViewerModel("robot")
+    if not isinstance(problem.target, StateGoal):
+        return moving, None
     ghost_visual = visual_model.copy()
     for geometry in ghost_visual.geometryObjects:
         color = np.array(geometry.meshColor, dtype=float)
@@ -64,6 +69,18 @@ def _visualizers(problem: Problem, urdf: str, viewer):
     ghost.initViewer(viewer=viewer)
     ghost.loadViewerModel("goal")
     return moving, ghost
+
+
+def _show_goal(viewer, ghost, problem: Problem) -> None:
+    """The goal posture as a ghost, or for a frame goal a red sphere at the target point."""
+    if ghost is not None:
+        ghost.display(problem.robot.configuration(problem.robot.split(problem.goal)[0]).copy())
+        return
+    import meshcat.geometry as g
+
+    target = problem.target
+    viewer["target"].set_object(g.Sphere(TARGET_RADIUS), g.MeshLambertMaterial(color=0xE03030, opacity=0.8))
+    viewer["target"].set_transform(pin.SE3(np.eye(3), target.position).homogeneous)
 
 
 def _frame_camera(viewer, problem: Problem, result) -> None:
@@ -113,7 +130,8 @@ def _stop_server(viewer) -> None:
 
 
 def play(problem: Problem, result, urdf: str, loops: int | None = None, open_browser: bool = False) -> str:
-    """Play the motion in meshcat in real time, looping, with the goal posture as a ghost.
+    """Play the motion in meshcat in real time, looping, with the goal posture as a ghost (or the
+    target of a frame goal as a sphere).
 
     Args:
         problem: The planned problem.
@@ -127,7 +145,7 @@ def play(problem: Problem, result, urdf: str, loops: int | None = None, open_bro
     """
     viewer = _viewer()
     moving, ghost = _visualizers(problem, urdf, viewer)
-    ghost.display(problem.robot.configuration(problem.robot.split(problem.goal)[0]).copy())
+    _show_goal(viewer, ghost, problem)
     _frame_camera(viewer, problem, result)
     times, configurations = _configurations(problem, result)
     url = viewer.url()
@@ -156,7 +174,7 @@ def export_html(problem: Problem, result, urdf: str, path: str) -> str:
     viewer = _viewer()
     try:
         moving, ghost = _visualizers(problem, urdf, viewer)
-        ghost.display(problem.robot.configuration(problem.robot.split(problem.goal)[0]).copy())
+        _show_goal(viewer, ghost, problem)
         _frame_camera(viewer, problem, result)
         _, configurations = _configurations(problem, result)
         moving.display(configurations[0])

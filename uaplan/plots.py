@@ -11,6 +11,7 @@ from typing import Sequence
 
 import numpy as np
 
+from .goals import StateGoal
 from .problem import Problem
 
 #: Postures drawn along the path: every T / POSTURES (the paper: PR-bar every 0.2 of T = 1,
@@ -60,13 +61,16 @@ def plot_states(problem: Problem, result, out_dir: str) -> str:
     plt = _pyplot()
     labels = problem.robot.state_labels
     n = len(labels)
+    state_goal = isinstance(problem.target, StateGoal)
     cols = 2
     rows = (n + 1) // cols
     fig, axes = plt.subplots(rows, cols, figsize=(10, 2.3 * rows), squeeze=False, sharex=True)
     for i, label in enumerate(labels):
         ax = axes.flat[i]
         ax.plot(result.t, result.x[:, i], color="C0")
-        ax.plot(result.t[[0, -1]], [problem.start[i], problem.goal[i]], "o", color="C3", markersize=4)
+        ax.plot(result.t[[0]], [problem.start[i]], "o", color="C3", markersize=4)
+        if state_goal:
+            ax.plot(result.t[[-1]], [problem.goal[i]], "o", color="C3", markersize=4)
         for bound in problem.bounds:
             if bound.kind == "state" and bound.index == i:
                 for limit in (bound.lower, bound.upper):
@@ -78,7 +82,7 @@ def plot_states(problem: Problem, result, out_dir: str) -> str:
         ax.set_visible(False)
     for ax in axes[-1]:
         ax.set_xlabel("t [s]")
-    fig.suptitle("states x = (q_a, dq_a, q_b, dq_b); start and goal marked")
+    fig.suptitle("states x = (q_a, dq_a, q_b, dq_b); start" + (" and goal" if state_goal else "") + " marked")
     return _save(fig, out_dir, "states.png")
 
 
@@ -147,10 +151,18 @@ def plot_path(problem: Problem, result, out_dir: str, postures: int = POSTURES) 
             ax.plot(p[[parent, child], a], p[[parent, child], b], color=shade, linewidth=2.5, alpha=0.8)
         ax.plot(p[1:-1, a], p[1:-1, b], "o", color="k", markersize=3)
         ax.annotate(f"{result.t[k]:.1f}", p[-1, [a, b]], fontsize=7, color=shade)
-    goal_points, _ = robot.link_points(robot.split(problem.goal)[0])
-    for parent, child in segments:
-        ax.plot(goal_points[[parent, child], a], goal_points[[parent, child], b], color="C3", linestyle="--", linewidth=1)
-    ax.plot([], [], color="C3", linestyle="--", label="goal posture")
+    target = problem.target
+    if isinstance(target, StateGoal):
+        goal_points, _ = robot.link_points(robot.split(problem.goal)[0])
+        for parent, child in segments:
+            ax.plot(goal_points[[parent, child], a], goal_points[[parent, child], b], color="C3", linestyle="--",
+                    linewidth=1)
+        ax.plot([], [], color="C3", linestyle="--", label="goal posture")
+    else:  # a frame goal: the path of its point and the target
+        path = np.array([target.point_position(x) for x in result.x])
+        ax.plot(path[:, a], path[:, b], color="C1", linewidth=1.5, label=f"{target.frame} (goal point)")
+        ax.plot(target.position[a], target.position[b], marker="x", color="C3", markersize=12, mew=2.5,
+                linestyle="none", label="target")
     ax.set_xlabel(f"{axis_names[a]} [m]")
     ax.set_ylabel(f"{axis_names[b]} [m]")
     ax.set_aspect("equal", adjustable="datalim")
