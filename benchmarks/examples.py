@@ -18,6 +18,8 @@ import uaplan
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 EXAMPLES = os.path.join(os.path.dirname(HERE), "examples")
+#: Initial guesses an example is meant to be run with (``uaplan solve --restarts K``).
+RESTARTS = {"rr_friction_restarts.yaml": 4}
 
 
 def run(path: str, repeats: int) -> dict:
@@ -25,13 +27,14 @@ def run(path: str, repeats: int) -> dict:
     times, result = [], None
     for _ in range(repeats):
         started = time.perf_counter()
-        result = uaplan.plan(task.problem)
+        result = uaplan.plan(task.problem, restarts=RESTARTS.get(os.path.basename(path), 1))
         times.append(time.perf_counter() - started)
     bound = result.verification.bounds[0] if result.verification.bounds else None
     return {
         "task": os.path.basename(path),
         "status": result.status.value,
         "iterations": result.iterations,
+        "attempts": result.attempts,
         "median_s": statistics.median(times),
         "per_iteration_ms": 1e3 * result.elapsed / max(result.iterations, 1),
         "terminal_error": result.verification.terminal_error,
@@ -47,12 +50,12 @@ def main() -> None:
     tasks = args.tasks or sorted(glob.glob(os.path.join(EXAMPLES, "*.yaml")))
     print(f"uaplan {uaplan.__version__}, Python {platform.python_version()}, {platform.machine()}, "
           f"{os.cpu_count()} cores; median of {args.repeats} run(s), planning plus verification")
-    header = f"{'task':24s} {'status':10s} {'iter':>5s} {'time [s]':>9s} {'ms/iter':>8s} {'verified error':>15s}  worst bound"
+    header = f"{'task':28s} {'status':10s} {'tries':>5s} {'iter':>5s} {'time [s]':>9s} {'ms/iter':>8s} {'verified error':>15s}  worst bound"
     print(header)
     print("-" * len(header))
     for path in tasks:
         r = run(path, args.repeats)
-        print(f"{r['task']:24s} {r['status']:10s} {r['iterations']:5d} {r['median_s']:9.2f} "
+        print(f"{r['task']:28s} {r['status']:10s} {r['attempts']:5d} {r['iterations']:5d} {r['median_s']:9.2f} "
               f"{r['per_iteration_ms']:8.1f} {r['terminal_error']:15.2e}  {r['worst_bound']}", flush=True)
 
 

@@ -22,7 +22,7 @@ ROBOTS = {
     "PR-bar (n=2)": (os.path.join(ROOT, "urdf", "pr.urdf"), ["pendulum"]),
     "RR-bar (n=2)": (os.path.join(ROOT, "urdf", "rr.urdf"), ["elbow"]),
     "double_pendulum (n=2)": ("example-robot-data:double_pendulum", ["joint2"]),
-    "RRR, 2 passive (n=3)": (os.path.join(ROOT, "tests", "data", "rrr.urdf"), ["elbow", "wrist"]),
+    "RRR, 2 passive (n=3)": (os.path.join(ROOT, "urdf", "rrr.urdf"), ["elbow", "wrist"]),
     "ur5, 1 passive (n=6)": ("example-robot-data:ur5", ["wrist_1_joint"]),
 }
 

@@ -54,11 +54,11 @@ def test_penalty_on_controls_and_torques_chains_through_x_and_u(rng):
     of the penalty rate evaluated with the control system's own torques."""
     import os
 
-    from conftest import DATA
+    from conftest import URDF
 
     from uaplan import ControlSystem, Robot
 
-    robot = Robot.from_urdf(os.path.join(DATA, "rrr.urdf"), ["wrist"], friction={"shoulder": 0.2, "wrist": 0.05})
+    robot = Robot.from_urdf(os.path.join(URDF, "rrr.urdf"), ["wrist"], friction={"shoulder": 0.2, "wrist": 0.05})
     system = ControlSystem(robot)
     bounds = [Bound(1, -0.3, 0.4, "elbow.acceleration", "control"), Bound(0, -0.5, 0.2, "shoulder.torque", "torque"),
               Bound(1, -0.1, 0.1, "elbow.torque", "torque"), Bound(2, -1.0, 1.0, "x", "state")]

@@ -5,7 +5,7 @@ import pinocchio as pin
 import pytest
 
 from uaplan import ControlSystem, Robot
-from conftest import DATA, finite_difference, pr_closed_form, pr_robot, rr_closed_form, rr_robot
+from conftest import URDF, finite_difference, pr_closed_form, pr_robot, rr_closed_form, rr_robot
 
 
 @pytest.mark.parametrize(
@@ -33,7 +33,7 @@ def _robots():
     yield "pendubot", Robot.from_urdf("example-robot-data:double_pendulum", ["joint2"])
     # continuous joints: Pinocchio stores (cos, sin), the planning state the angle.
     yield "continuous", Robot.from_urdf("example-robot-data:double_pendulum_continuous", ["joint2"])
-    yield "two passive", Robot.from_urdf(f"{DATA}/rrr.urdf", ["elbow", "wrist"])
+    yield "two passive", Robot.from_urdf(f"{URDF}/rrr.urdf", ["elbow", "wrist"])
 
 
 @pytest.mark.parametrize("name,robot", list(_robots()), ids=[n for n, _ in _robots()])

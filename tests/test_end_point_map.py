@@ -4,7 +4,7 @@ import numpy as np
 import pytest
 
 from uaplan import Bound, ControlSystem, EndPointMap, FourierBasis, Penalty, Problem, verify
-from conftest import DATA, finite_difference, pr_robot, rr_robot
+from conftest import URDF, finite_difference, pr_robot, rr_robot
 from uaplan import Robot
 from uaplan.integrators import INTEGRATORS, RK4
 
@@ -20,11 +20,11 @@ CASES = {
     # a bound the motion crosses, so the penalty and its gradient are far from zero
     "pr": (pr_robot(0.02), [0, 0, -np.pi / 2, 0], [Bound(0, -0.05, 0.05, "cart"), Bound(3, -20, 1.0, "w")]),
     "rr": (rr_robot(0.15), [0, 0, np.pi / 4, 0], [Bound(1, -0.5, 0.5, "v")]),
-    "two passive": (Robot.from_urdf(f"{DATA}/rrr.urdf", ["elbow", "wrist"]), [0, 0, 0.3, -0.2, 0, 0], [Bound(2, -0.2, 0.4, "e")]),
+    "two passive": (Robot.from_urdf(f"{URDF}/rrr.urdf", ["elbow", "wrist"]), [0, 0, 0.3, -0.2, 0, 0], [Bound(2, -0.2, 0.4, "e")]),
     # control and torque bounds: the penalty depends on u and on tau(x, u)
     "pr torque": (pr_robot(0.02), [0, 0, -np.pi / 2, 0],
                   [Bound(0, -0.3, 0.3, "u", "control"), Bound(0, -0.05, 0.05, "tau", "torque")]),
-    "rrr torque": (Robot.from_urdf(f"{DATA}/rrr.urdf", ["wrist"], friction={"shoulder": 0.3, "wrist": 0.05}),
+    "rrr torque": (Robot.from_urdf(f"{URDF}/rrr.urdf", ["wrist"], friction={"shoulder": 0.3, "wrist": 0.05}),
                    [0.1, 0, 0.3, 0, -0.2, 0], [Bound(0, -0.02, 0.02, "t1", "torque"), Bound(1, -0.01, 0.03, "t2", "torque")]),
 }
 

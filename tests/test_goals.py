@@ -5,7 +5,7 @@ import os
 import numpy as np
 import pytest
 import yaml
-from conftest import DATA, EXAMPLES, URDF, finite_difference, rr_robot
+from conftest import EXAMPLES, URDF, finite_difference, rr_robot
 
 from uaplan import ModelError, Robot, TaskError, load_task, plan, task_from_mapping
 from uaplan.cli import main
@@ -31,7 +31,7 @@ CASES = {
                                          [0, 0, 0], point=[0.05, -0.02, 0.1]),
     "continuous": lambda: FrameGoal(Robot.from_urdf("example-robot-data:double_pendulum_continuous", ["joint2"]),
                                     "link2", [0, 0, 0], point=[0, 0, 0.2], axes="yz", rest=("joint2",)),
-    "two passive": lambda: FrameGoal(Robot.from_urdf(os.path.join(DATA, "rrr.urdf"), ["elbow", "wrist"]),
+    "two passive": lambda: FrameGoal(Robot.from_urdf(os.path.join(URDF, "rrr.urdf"), ["elbow", "wrist"]),
                                      "link3", [0, 0, 0], point=[0.3, 0, 0]),
     "ur5 tool0": lambda: FrameGoal(Robot.from_urdf("example-robot-data:ur5", ["wrist_1_joint"]), "tool0",
                                    [0, 0, 0], point=[0.0, 0.05, 0.1], rest=("wrist_1_joint",)),

@@ -11,7 +11,7 @@ import pytest
 
 from uaplan import Bound, FourierBasis, Problem, Robot, SolverSettings
 from uaplan.kernel import compiled_available
-from conftest import DATA, pr_robot, rr_robot
+from conftest import URDF, pr_robot, rr_robot
 
 if not compiled_available():
     if os.environ.get("UAPLAN_REQUIRE_KERNEL"):
@@ -23,7 +23,7 @@ ROBOTS = {
     "rr": lambda: rr_robot(0.15),
     "acrobot": lambda: Robot.from_urdf("example-robot-data:double_pendulum", ["joint1"]),
     "continuous": lambda: Robot.from_urdf("example-robot-data:double_pendulum_continuous", ["joint2"]),
-    "two passive": lambda: Robot.from_urdf(os.path.join(DATA, "rrr.urdf"), ["elbow", "wrist"]),
+    "two passive": lambda: Robot.from_urdf(os.path.join(URDF, "rrr.urdf"), ["elbow", "wrist"]),
     "ur5": lambda: Robot.from_urdf("example-robot-data:ur5", ["wrist_1_joint"]),
 }
 

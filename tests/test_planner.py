@@ -10,7 +10,7 @@ import pytest
 
 from uaplan import Bound, FourierBasis, Problem, Robot, SolverSettings, Status, load_task, plan
 from uaplan.planner import ImbalancedJacobianPlanner
-from conftest import DATA, EXAMPLES, pr_robot, rr_robot
+from conftest import EXAMPLES, URDF, pr_robot, rr_robot
 
 # iteration bounds: measured counts with headroom, so a regression in the step control shows
 PAPER_CASES = {
@@ -120,7 +120,7 @@ def test_result_torque_is_feedback_law_on_grid():
 @pytest.mark.slow
 def test_two_passive_joints_are_planned():
     """A planar three-link arm, shoulder active, elbow and wrist passive with URDF friction."""
-    robot = Robot.from_urdf(os.path.join(DATA, "rrr.urdf"), ["elbow", "wrist"])
+    robot = Robot.from_urdf(os.path.join(URDF, "rrr.urdf"), ["elbow", "wrist"])
     start = robot.state({"shoulder": 0.0, "elbow": np.pi / 4, "wrist": 0.0}, {})
     goal = robot.state({"shoulder": 0.5, "elbow": 0.0, "wrist": 0.3}, {})
     settings = SolverSettings(gamma=0.5, steps=800, tolerance=1e-5, max_iterations=200)

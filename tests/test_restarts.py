@@ -4,7 +4,7 @@ import os
 
 import numpy as np
 import pytest
-from conftest import DATA, EXAMPLES
+from conftest import DATA, EXAMPLES, URDF
 
 from uaplan import FourierBasis, ModelError, Problem, Robot, load_task, plan
 from uaplan.cli import main
@@ -41,7 +41,7 @@ def test_guesses_are_seeded_and_start_with_lambda0():
 
 
 def test_default_lambda0_is_a_unit_control():
-    problem = Problem(Robot.from_urdf(os.path.join(DATA, "rrr.urdf"), ["elbow", "wrist"]),
+    problem = Problem(Robot.from_urdf(os.path.join(URDF, "rrr.urdf"), ["elbow", "wrist"]),
                       np.zeros(6), np.zeros(6), FourierBasis(2, 1.0))
     np.testing.assert_array_equal(problem.initial, [1, 0, 0, 0, 0])
 

@@ -21,7 +21,7 @@ def test_state_layout_follows_paper_order_for_any_joint_order():
 
 
 def test_two_passive_joints_layout():
-    robot = Robot.from_urdf(os.path.join(DATA, "rrr.urdf"), ["elbow", "wrist"])
+    robot = Robot.from_urdf(os.path.join(URDF, "rrr.urdf"), ["elbow", "wrist"])
     assert robot.m == 1 and robot.n_passive == 2
     assert robot.state_labels[2:4] == ["elbow.position", "wrist.position"]
     np.testing.assert_allclose(robot.damping, [0.0, 0.05, 0.02])

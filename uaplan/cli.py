@@ -257,6 +257,9 @@ def main(argv: Sequence[str] | None = None) -> int:
     except KeyboardInterrupt:
         print("\nuaplan: interrupted", file=sys.stderr)
         return 130
+    except BrokenPipeError:  # output piped into a reader that stopped (| head): not an error of ours
+        sys.stdout = open(os.devnull, "w")
+        return EXIT_SUCCESS
 
 
 if __name__ == "__main__":  # pragma: no cover

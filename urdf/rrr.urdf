@@ -1,6 +1,6 @@
 <?xml version="1.0"?>
 <!-- Planar three-link arm in the horizontal plane (no gravity work): shoulder active,
-     elbow and wrist passive with viscous friction.  Used to test n - m = 2 passive joints. -->
+     elbow and wrist passive with viscous friction: a robot with n - m = 2 passive joints. -->
 <robot name="rrr">
   <link name="base"/>
   <link name="link1">
