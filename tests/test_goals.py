@@ -71,10 +71,16 @@ def test_task_space_goal_is_reached_and_verified():
 
 def test_task_space_goal_on_the_command_line(tmp_path, capsys):
     figures = tmp_path / "figs"
+    out = tmp_path / "reach.npz"
     assert main(["solve", os.path.join(EXAMPLES, "rr_reach.yaml"), "--plot", str(figures), "-q",
-                 "--html", str(tmp_path / "reach.html")]) == 0
+                 "--html", str(tmp_path / "reach.html"), "--output", str(out)]) == 0
     assert sorted(os.listdir(figures)) == ["controls.png", "convergence.png", "path.png", "states.png"]
     assert os.path.getsize(tmp_path / "reach.html") > 100_000
+    with np.load(out) as data:
+        assert list(data["goal_labels"]) == ["tip.x", "tip.y", "shoulder.velocity", "elbow.velocity"]
+        assert np.abs(data["verified_goal_error"]).max() < 1e-6
+        end = data["x"][-1]
+    np.testing.assert_allclose(rr_tip(end[0], end[2])[:2], [0.0, 0.8], atol=1e-5)  # the planner's own grid
 
 
 def reach(change):

@@ -22,6 +22,7 @@ from .errors import ModelError, TaskError, UaplanError
 from .planner import ImbalancedJacobianPlanner, Iteration, plan
 from .problem import Problem, SolverSettings
 from .playback import export_html, play
+from .goals import FrameGoal, Goal, StateGoal
 from .plots import plot_result
 from .result import PlanResult, SavedResult, Status, load_result
 from .robot import Joint, Robot
@@ -36,6 +37,8 @@ __all__ = [
     "ControlSystem",
     "EndPointMap",
     "FourierBasis",
+    "FrameGoal",
+    "Goal",
     "ImbalancedJacobianPlanner",
     "Iteration",
     "Joint",
@@ -47,6 +50,7 @@ __all__ = [
     "Robot",
     "SavedResult",
     "SolverSettings",
+    "StateGoal",
     "Status",
     "Task",
     "TaskError",

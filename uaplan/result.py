@@ -5,7 +5,7 @@ from __future__ import annotations
 import enum
 import os
 import zipfile
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from typing import NamedTuple
 
 import numpy as np
@@ -56,6 +56,9 @@ class PlanResult:
         verification: The dense re-simulation.
         state_labels: Names of the components of x.
         attempts: Initial guesses tried to get this result (``plan(..., restarts=K)``).
+        goal_labels: A name per row of the goal's error k(x(T)) - y_d (the state's labels for a
+            state goal; e.g. ``tip.x`` for a frame goal).
+        goal_error: That error at the re-simulated end state.
     """
 
     status: Status
@@ -72,6 +75,8 @@ class PlanResult:
     verification: Verification
     state_labels: tuple[str, ...]
     attempts: int = 1
+    goal_labels: tuple[str, ...] = ()
+    goal_error: np.ndarray = field(default_factory=lambda: np.zeros(0))
 
     @property
     def success(self) -> bool:
@@ -98,9 +103,13 @@ class PlanResult:
                       error_norms=np.asarray(error_norms), step_sizes=np.asarray(step_sizes))
         for a in arrays.values():
             a.setflags(write=False)
+        end = verification.x[-1]
+        goal_error = problem.target.error(end) if np.all(np.isfinite(end)) else np.full(problem.target.dim, np.nan)
+        goal_error.setflags(write=False)
         return cls(status=status, message=MESSAGES[status], penalty=float(trajectory.penalty),
                    elapsed=float(elapsed), verification=verification,
-                   state_labels=tuple(problem.robot.state_labels), **arrays)
+                   state_labels=tuple(problem.robot.state_labels), goal_labels=tuple(problem.target.labels),
+                   goal_error=goal_error, **arrays)
 
     def summary(self) -> str:
         """A few lines for a terminal: status, iterations, errors, bounds, time."""
@@ -135,6 +144,8 @@ class PlanResult:
             bound_limits=np.array([[b.lower, b.upper] for b in v.bounds], dtype=float).reshape(-1, 2),
             bound_extremes=np.array([[b.minimum, b.maximum] for b in v.bounds], dtype=float).reshape(-1, 2),
             bound_violations=np.array([b.violation for b in v.bounds], dtype=float),
+            goal_labels=np.array(self.goal_labels, dtype=str),
+            verified_goal_error=np.asarray(self.goal_error, dtype=float),
         )
 
 
