@@ -108,3 +108,13 @@ def test_bad_frame_goals_are_refused(change, key, fragment):
 def test_unknown_frame_in_the_api():
     with pytest.raises(ModelError, match="no frame 'hand'"):
         FrameGoal(rr_robot(), "hand", [0, 0, 0])
+
+
+def test_a_goal_on_another_robot_is_refused():
+    from conftest import pr_robot
+
+    from uaplan import FourierBasis, Problem
+
+    goal = FrameGoal(pr_robot(), "tip", [0, 0, 0.2])
+    with pytest.raises(TaskError, match="defined on another robot"):
+        Problem(rr_robot(), [0, 0, 0.5, 0], goal, FourierBasis(2, 1.0))

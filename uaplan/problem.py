@@ -125,6 +125,9 @@ class Problem:
         self.start = self._state("start", self.start, n)
         if isinstance(self.goal, Goal):
             self.target = self.goal
+            goal_robot = getattr(self.goal, "robot", self.robot)
+            if goal_robot.state_dim != n or goal_robot.joint_names != self.robot.joint_names:
+                raise TaskError("goal", self.goal, f"is defined on another robot ({goal_robot!r}, not {self.robot!r})")
         else:
             self.goal = self._state("goal", self.goal, n)
             self.target = StateGoal(self.robot, self.goal)

@@ -17,7 +17,7 @@ from typing import Any, Mapping
 
 import numpy as np
 
-from .basis import BASES, ControlBasis, FourierBasis, LegendreBasis
+from .basis import BASES, ControlBasis, FourierBasis
 from .constraints import Bound
 from .errors import MISSING, ModelError, TaskError
 from .goals import FrameGoal
@@ -350,14 +350,12 @@ def _control(robot: Robot, spec: Any, horizon: float) -> tuple[ControlBasis, np.
                             f"belongs to the {other.name} basis; the {name} basis takes control.{cls.size_key}")
     key = f"control.{cls.size_key}"
     size = _required(spec, cls.size_key, key)
-    if cls is LegendreBasis and size == 0:
-        basis = cls(0, horizon)
-    else:
-        size = _positive(size, key, integer=True)
-        try:
-            basis = cls(size, horizon)
-        except ValueError as e:
-            raise TaskError(key, size, str(e)) from None
+    if isinstance(size, float) and size.is_integer():
+        size = int(size)
+    try:  # each basis checks its own size (Legendre takes degree 0, B-splines need 2 knots)
+        basis = cls(size, horizon)
+    except ValueError as e:
+        raise TaskError(key, size, str(e)) from None
     initial = spec.get("initial")
     if initial is not None:
         # its length is checked by the Problem, against the basis and the active joints
