@@ -80,7 +80,10 @@ def test_task_space_goal_on_the_command_line(tmp_path, capsys):
         assert list(data["goal_labels"]) == ["tip.x", "tip.y", "shoulder.velocity", "elbow.velocity"]
         assert np.abs(data["verified_goal_error"]).max() < 1e-6
         end = data["x"][-1]
+        path, x = data["goal_path"], data["x"]
     np.testing.assert_allclose(rr_tip(end[0], end[2])[:2], [0.0, 0.8], atol=1e-5)  # the planner's own grid
+    assert path.shape == (len(x), 3)
+    np.testing.assert_allclose(path[::97], [rr_tip(xk[0], xk[2]) for xk in x[::97]], atol=1e-12)
 
 
 def reach(change):

@@ -59,6 +59,8 @@ class PlanResult:
         goal_labels: A name per row of the goal's error k(x(T)) - y_d (the state's labels for a
             state goal; e.g. ``tip.x`` for a frame goal).
         goal_error: That error at the re-simulated end state.
+        goal_path: For a frame goal, the world path (K, 3) of its point on the grid ``t``
+            (empty for a state goal).
     """
 
     status: Status
@@ -77,6 +79,7 @@ class PlanResult:
     attempts: int = 1
     goal_labels: tuple[str, ...] = ()
     goal_error: np.ndarray = field(default_factory=lambda: np.zeros(0))
+    goal_path: np.ndarray = field(default_factory=lambda: np.zeros((0, 3)))
 
     @property
     def success(self) -> bool:
@@ -106,10 +109,14 @@ class PlanResult:
         end = verification.x[-1]
         goal_error = problem.target.error(end) if np.all(np.isfinite(end)) else np.full(problem.target.dim, np.nan)
         goal_error.setflags(write=False)
+        point = getattr(problem.target, "point_position", None)
+        goal_path = np.array([point(x) for x in trajectory.x]) if point is not None and trajectory.finite \
+            else np.zeros((0, 3))
+        goal_path.setflags(write=False)
         return cls(status=status, message=MESSAGES[status], penalty=float(trajectory.penalty),
                    elapsed=float(elapsed), verification=verification,
                    state_labels=tuple(problem.robot.state_labels), goal_labels=tuple(problem.target.labels),
-                   goal_error=goal_error, **arrays)
+                   goal_error=goal_error, goal_path=goal_path, **arrays)
 
     def summary(self) -> str:
         """A few lines for a terminal: status, iterations, errors, bounds, time."""
@@ -146,6 +153,7 @@ class PlanResult:
             bound_violations=np.array([b.violation for b in v.bounds], dtype=float),
             goal_labels=np.array(self.goal_labels, dtype=str),
             verified_goal_error=np.asarray(self.goal_error, dtype=float),
+            goal_path=np.asarray(self.goal_path, dtype=float),
         )
 
 
