@@ -70,12 +70,20 @@ class FourierBasis(ControlBasis):
         self.harmonics = _count("harmonics", harmonics, 1)
         self.omega = 2.0 * math.pi / self.horizon
         self._k = np.arange(1, self.harmonics + 1)
+        self._k_omega = self._k * self.omega
 
     @property
     def n_functions(self) -> int:
         return 2 * self.harmonics + 1
 
     def values(self, t: npt.ArrayLike) -> np.ndarray:
+        if isinstance(t, float):  # the re-simulation's per-step call: the short way
+            angle = self._k_omega * t
+            out = np.empty(self.n_functions)
+            out[0] = 1.0
+            out[1::2] = np.sin(angle)
+            out[2::2] = np.cos(angle)
+            return out
         t = np.asarray(t, float)
         angle = np.multiply.outer(t, self._k) * self.omega
         out = np.empty(t.shape + (self.n_functions,))

@@ -110,6 +110,7 @@ class ImbalancedJacobianPlanner:
         self.end_point_map = problem.end_point_map()
         self._has_bounds = bool(problem.penalty)
         self._target = self.settings.penalty_target * self.settings.tolerance
+        self._first_trial_taken = True
 
     # ----------------------------------------------------------------------------------------
     def error(self, trajectory: Trajectory) -> np.ndarray:
@@ -143,23 +144,41 @@ class ImbalancedJacobianPlanner:
 
     # ----------------------------------------------------------------------------------------
     def _search(self, lam, d, alpha, current, best):
-        """Step search: (alpha, trajectory, error, norm, downhill, trials), or None when stalled."""
+        """Step search: (alpha, trajectory, error, norm, downhill, trials), or None when stalled.
+
+        Trials are integrated with the sensitivities only while the first trial tends to be
+        taken (then the accepted trial already carries its Jacobian); while trials tend to fail,
+        they are forward passes (a third of the cost) and the Jacobian is integrated once, at
+        the step taken.
+        """
         fallback = None
         trial, trials = alpha, 0
+        with_jacobian = self._first_trial_taken
+        found = None
         while trial >= MIN_STEP:
             trials += 1
-            candidate = self.end_point_map(lam + trial * d, jacobian=True)
+            candidate = self.end_point_map(lam + trial * d, jacobian=with_jacobian)
             if candidate.finite:
                 e = self.error(candidate)
                 norm = float(np.linalg.norm(e))
                 if norm < current:
-                    return trial, candidate, e, norm, True, trials
+                    found = (trial, candidate, e, norm, True)
+                    break
                 if fallback is None and norm <= UPHILL_FACTOR * best:
                     fallback = (trial, candidate, e, norm, False)
             trial *= 0.5
             if fallback is not None and trial < alpha * MONOTONE_REACH:
                 break
-        return None if fallback is None else (*fallback, trials)
+        found = found or fallback
+        self._first_trial_taken = found is not None and found[0] == alpha
+        if found is None:
+            return None
+        step, candidate, e, norm, downhill = found
+        if candidate.jacobian is None:
+            candidate = self.end_point_map(lam + step * d, jacobian=True)
+            if not candidate.finite:  # the sensitivities overflowed where the motion did not
+                return None
+        return step, candidate, e, norm, downhill, trials
 
     def solve(self) -> PlanResult:
         """Run the iteration; the result carries a status instead of raising on failure."""
