@@ -70,6 +70,7 @@ class Check:
     verified: bool
     terminal_error: float
     worst_bound: str
+    iteration_time: float | None = None  # uaplan: the solve without its own dense verification
 
 
 def check(problem: uaplan.Problem, control: Callable[[float], np.ndarray], breakpoints: np.ndarray) -> Check:
@@ -110,7 +111,9 @@ def run_uaplan(case: Case, **settings):
     def control(t):
         return coefficients @ problem.basis.values(t)
 
-    return build, solve, result.iterations, check(problem, control, np.linspace(0.0, problem.horizon, 21))
+    checked = check(problem, control, np.linspace(0.0, problem.horizon, 21))
+    checked.iteration_time = result.elapsed
+    return build, solve, result.iterations, checked
 
 
 # ---- CasADi + IPOPT ------------------------------------------------------------------------------
@@ -181,13 +184,14 @@ def run_casadi(case: Case, intervals: int = 100, substeps: int = 4):
 
 # ---- the table -----------------------------------------------------------------------------------
 def measure(runner, case: Case, repeats: int):
-    times, last = [], None
+    times, iteration_times, last = [], [], None
     for _ in range(repeats):
         last = runner(case)
         times.append(last[1])
+        iteration_times.append(last[1] if last[3].iteration_time is None else last[3].iteration_time)
     build, _, iterations, result = last
     return {"build": build, "median": statistics.median(times), "min": min(times),
-            "iterations": iterations, "check": result}
+            "iterations": iterations, "check": result, "iteration_median": statistics.median(iteration_times)}
 
 
 def main() -> None:
@@ -218,9 +222,11 @@ def main() -> None:
                   f"{row['median']:10.3f} {row['min']:8.3f} {row['build']:9.3f} {c.terminal_error:14.2e}  {c.worst_bound}",
                   flush=True)
         mine = min(rows["uaplan"]["median"], rows["uaplan rk8x40"]["median"])
+        bare = min(rows["uaplan"]["iteration_median"], rows["uaplan rk8x40"]["iteration_median"])
         for name, row in rows.items():
             if not name.startswith("uaplan"):
-                print(f"{'':14s} {case.name:24s} fastest uaplan / {name}: {mine / row['median']:.1f}x the time")
+                print(f"{'':14s} {case.name:24s} fastest uaplan / {name}: {mine / row['median']:.2f}x the time "
+                      f"({bare / row['median']:.2f}x without uaplan's own verification)")
 
 
 if __name__ == "__main__":

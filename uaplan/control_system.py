@@ -38,6 +38,7 @@ class ControlSystem:
         self._acc = np.zeros(robot.nv)
         self._ab = np.ix_(robot.idx_b, robot.idx_a)
         self._bb = np.ix_(robot.idx_b, robot.idx_b)
+        self._single_passive = int(robot.idx_b[0]) if robot.n_passive == 1 else None
         # A and B are filled in place: the constant rows (dq_a, dq_b -> positions) once here.
         n = self.state_dim
         r = robot
@@ -57,10 +58,13 @@ class ControlSystem:
         acc[r.idx_b] = 0.0
         M = pin.crba(self._model, self._data, q)
         h = pin.rnea(self._model, self._data, q, v, acc)  # M[:, a] u + N
+        rhs = h[r.idx_b] + r.damping_b * v[r.idx_b]
         # M_bb is small (one row per passive joint): an explicit inverse is cheapest here.
-        M_bb_inv = np.linalg.inv(M[self._bb]) if r.n_passive > 1 else 1.0 / M[self._bb]
-        ddq_b = -M_bb_inv @ (h[r.idx_b] + r.damping_b * v[r.idx_b])
-        return ddq_b, M_bb_inv, M
+        if self._single_passive is not None:
+            M_bb_inv = np.full((1, 1), 1.0 / M[self._single_passive, self._single_passive])
+            return -M_bb_inv[0, 0] * rhs, M_bb_inv, M
+        M_bb_inv = np.linalg.inv(M[self._bb])
+        return -M_bb_inv @ rhs, M_bb_inv, M
 
     def _state_derivative(self, x: np.ndarray, u: np.ndarray, ddq_b: np.ndarray) -> np.ndarray:
         r = self.robot

@@ -80,6 +80,20 @@ def report_bound(bound: Bound, values: np.ndarray) -> BoundReport:
     return BoundReport(bound.label, bound.lower, bound.upper, low, high, violation, margin)
 
 
+def _sample(sol, t: np.ndarray) -> np.ndarray:
+    """The dense output at the sorted times t (K, 2n), each step's interpolant on its own times
+    (what ``sol.sol(t)`` does, without its sorting and grouping of every sample)."""
+    steps = sol.t
+    first = np.searchsorted(t, steps[:-1], side="left")
+    first[0] = 0
+    last = np.append(first[1:], t.size)
+    x = np.empty((t.size, sol.y.shape[0]))
+    for interpolant, a, b in zip(sol.sol.interpolants, first, last):
+        if b > a:
+            x[a:b] = interpolant(t[a:b]).T
+    return x
+
+
 def verify(problem, lam: np.ndarray) -> Verification:
     """Re-simulate ``problem`` under parameters ``lam`` with DOP853 and measure it.
 
@@ -103,7 +117,7 @@ def verify(problem, lam: np.ndarray) -> Verification:
             BoundReport(b.label, b.lower, b.upper, np.nan, np.nan, np.inf, -np.inf) for b in problem.bounds
         )
         return Verification(t, np.full((t.size, n), np.nan), np.inf, nan_bounds, False, sol.message)
-    x = sol.sol(t).T
+    x = _sample(sol, t)
     x[-1] = sol.y[:, -1]
     terminal_error = float(np.linalg.norm(problem.target.error(sol.y[:, -1])))
     u = basis.values(t) @ coefficients.T
