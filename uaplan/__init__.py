@@ -14,7 +14,7 @@ state bounds as an extra state driven by a smooth plus function, and the iterati
 
 __version__ = "0.1.0"
 
-from .basis import BSplineBasis, ControlBasis, FourierBasis, LegendreBasis
+from .bases import BSplineBasis, ControlBasis, FourierBasis, LegendreBasis
 from .constraints import Bound, Penalty, smooth_plus
 from .control_system import ControlSystem
 from .end_point_map import EndPointMap, Trajectory

@@ -20,7 +20,7 @@ from typing import NamedTuple
 
 import numpy as np
 
-from .basis import ControlBasis
+from .bases import ControlBasis
 from .constraints import Penalty
 from .control_system import ControlSystem
 from .integrators import RK4, ButcherTableau

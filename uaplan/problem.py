@@ -13,7 +13,7 @@ from typing import Sequence
 import numpy as np
 import numpy.typing as npt
 
-from .basis import ControlBasis
+from .bases import ControlBasis
 from .constraints import Bound, Penalty
 from .control_system import ControlSystem
 from .end_point_map import EndPointMap

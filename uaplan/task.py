@@ -17,7 +17,7 @@ from typing import Any, Mapping
 
 import numpy as np
 
-from .basis import BASES, ControlBasis, FourierBasis
+from .bases import BASES, ControlBasis, FourierBasis
 from .constraints import Bound
 from .errors import MISSING, ModelError, TaskError
 from .goals import FrameGoal

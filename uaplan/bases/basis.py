@@ -1,0 +1,60 @@
+"""The control basis: the finite representation u(t) = P(t) lambda of the endogenous configuration.
+
+P(t) = blockdiag(phi(t)^T, ..., phi(t)^T) (one block per active joint), so lambda stacks the
+coefficients control by control: lambda = (lambda_1, ..., lambda_m), each of length
+``n_functions``.
+"""
+
+from __future__ import annotations
+
+import abc
+import math
+
+import numpy as np
+import numpy.typing as npt
+
+
+class ControlBasis(abc.ABC):
+    """Scalar basis functions phi_1..phi_k on [0, T], shared by every control channel."""
+
+    #: Name used in task files (``control.basis``).
+    name: str = ""
+    #: Task-file key (under ``control``) of the basis' size argument.
+    size_key: str = ""
+
+    def __init__(self, horizon: float):
+        if not (isinstance(horizon, (int, float)) and math.isfinite(horizon) and horizon > 0):
+            raise ValueError(f"horizon must be a positive number, got {horizon!r}")
+        self.horizon = float(horizon)
+
+    @property
+    @abc.abstractmethod
+    def n_functions(self) -> int:
+        """Number k of scalar functions."""
+
+    @abc.abstractmethod
+    def values(self, t: npt.ArrayLike) -> np.ndarray:
+        """phi(t): shape (k,) for a scalar t, (len(t), k) for an array."""
+
+    def constant(self) -> np.ndarray:
+        """Coefficients c with phi(t)^T c = 1 for all t: lambda0 defaults to u = 1 on every joint."""
+        c = np.zeros(self.n_functions)
+        c[0] = 1.0
+        return c
+
+    def parameter_size(self, controls: int) -> int:
+        """Length s of lambda for ``controls`` control channels."""
+        return controls * self.n_functions
+
+    def controls(self, lam: npt.ArrayLike, t: npt.ArrayLike, controls: int) -> np.ndarray:
+        """u(t) = P(t) lambda: shape (len(t), controls) for an array t."""
+        coefficients = np.asarray(lam, float).reshape(controls, self.n_functions)
+        return np.atleast_2d(self.values(t)) @ coefficients.T
+
+
+
+def check_count(name: str, value, minimum: int) -> int:
+    if isinstance(value, bool) or not isinstance(value, (int, np.integer)) or value < minimum:
+        what = "a positive integer" if minimum == 1 else f"an integer >= {minimum}"
+        raise ValueError(f"{name} must be {what}, got {value!r}")
+    return int(value)
