@@ -31,6 +31,8 @@ binds.  The changes, and why each is there:
   integral of x^T x stay fixed, whatever rho is): it is left out.  Where it is used, the
   regularization enters relative to the target (rho P*), light enough not to steer the step
   (rho = 1 of the paper stalls on binding bounds) while keeping the row non-zero.
+* **Forward trials.**  While trial steps tend to fail, they are integrated without the
+  sensitivities (a third of the cost) and the Jacobian is integrated once, at the step taken.
 * **Pseudo-inverse by SVD.**  J^# e is the minimum-norm least-squares solution, singular values
   below ``RCOND`` of the largest discarded, so a nearly singular J J^T gives no blow-up.
 
@@ -226,7 +228,6 @@ class ImbalancedJacobianPlanner:
             margin = min((b.margin(self._bounded_values(b, trajectory)) for b in self.problem.bounds),
                          default=math.inf)
             self.callback(Iteration(iteration, norm, end_point_error, trajectory.penalty, alpha, trials, margin))
-
 
     #: Grid points at which the progress report evaluates torques (they cost a dynamics call each).
     _TORQUE_SAMPLES = 101
