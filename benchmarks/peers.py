@@ -203,6 +203,8 @@ def main() -> None:
     tools = {
         "uaplan": run_uaplan,  # the task files' settings: RK4, 1000 steps
         "uaplan rk8x40": lambda case: run_uaplan(case, integrator="rk8", steps=40),
+        # multiple shooting, 4 segments of 10 rk8 steps (solver.segments: 4)
+        "uaplan ms4": lambda case: run_uaplan(case, integrator="rk8", steps=40, segments=4),
     }
     try:
         import casadi  # noqa: F401
@@ -221,11 +223,12 @@ def main() -> None:
             print(f"{name:14s} {case.name:24s} {'yes' if c.verified else 'no':8s} {row['iterations']:5d} "
                   f"{row['median']:10.3f} {row['min']:8.3f} {row['build']:9.3f} {c.terminal_error:14.2e}  {c.worst_bound}",
                   flush=True)
-        mine = min(rows["uaplan"]["median"], rows["uaplan rk8x40"]["median"])
-        bare = min(rows["uaplan"]["iteration_median"], rows["uaplan rk8x40"]["iteration_median"])
+        ours = [row for name, row in rows.items() if name.startswith("uaplan") and row["check"].verified]
+        mine = min((row["median"] for row in ours), default=math.nan)
+        bare = min((row["iteration_median"] for row in ours), default=math.nan)
         for name, row in rows.items():
             if not name.startswith("uaplan"):
-                print(f"{'':14s} {case.name:24s} fastest uaplan / {name}: {mine / row['median']:.2f}x the time "
+                print(f"{'':14s} {case.name:24s} fastest verified uaplan / {name}: {mine / row['median']:.2f}x the time "
                       f"({bare / row['median']:.2f}x without uaplan's own verification)")
 
 

@@ -189,11 +189,14 @@ class Kernel {
   // Explicit Runge-Kutta over `steps` steps; see EndPointMap._integrate for the meaning.
   py::tuple integrate(const Matrix& U, const Matrix& phi, const Matrix& a, const Vector& b, double h,
                       const Vector& x0, const std::vector<int>& pen_kind, const IndexVector& pen_index,
-                      const Vector& lower, const Vector& upper, double beta, bool jacobian) {
+                      const Vector& lower, const Vector& upper, double beta, bool jacobian,
+                      bool state_sensitivity) {
     const Index stages = b.size();
     const Index steps = U.rows() / stages;
     const Index nf = phi.cols();
-    const Index s = m_ * nf;
+    // sensitivity columns: d/dx0 first when asked for (lead of them), then d/dlambda
+    const Index lead = (jacobian && state_sensitivity) ? n_ : 0;
+    const Index s = lead + m_ * nf;
     const Index nbounds = static_cast<Index>(pen_index.size());
     bool torque = false;  // kinds: 0 state, 1 control, 2 torque (constraints.KINDS)
     for (int kind : pen_kind) torque = torque || kind == 2;
@@ -203,6 +206,7 @@ class Kernel {
     Vector x = x0;
     X.row(0) = x.transpose();
     Matrix S = Matrix::Zero(n_, jacobian ? s : 0);
+    if (lead) S.leftCols(lead).setIdentity();
     double pen = 0.0, reg = 0.0;
     Vector dpen = Vector::Zero(jacobian ? s : 0), dreg = Vector::Zero(jacobian ? s : 0);
     std::vector<Vector> ks(stages, Vector(n_));
@@ -229,7 +233,7 @@ class Kernel {
           Matrix& dk = dks[i];
           dk.noalias() = A_ * Ss;
           for (Index c = 0; c < m_; ++c)
-            dk.middleCols(c * nf, nf).noalias() += B_.col(c) * phi.row(row);
+            dk.middleCols(lead + c * nf, nf).noalias() += B_.col(c) * phi.row(row);
           if (w != 0.0) {
             dS_sum += w * dk;
             dreg.noalias() += (2.0 * w) * (Ss.transpose() * xs);
@@ -263,7 +267,7 @@ class Kernel {
               dpen.noalias() += w * (Ss.transpose() * grad);
               // du/dlambda = P(t): control c's block is phi(t)^T
               for (Index c = 0; c < m_; ++c)
-                if (grad_u[c] != 0.0) dpen.segment(c * nf, nf) += (w * grad_u[c]) * phi.row(row).transpose();
+                if (grad_u[c] != 0.0) dpen.segment(lead + c * nf, nf) += (w * grad_u[c]) * phi.row(row).transpose();
             }
           }
         }

@@ -36,9 +36,10 @@ class Trajectory(NamedTuple):
         u: Controls on the grid (steps + 1, m).
         penalty: x_pen(T), the integrated bound penalty of (10).
         regularization: x_reg(T), the integral of r(x) in (11).
-        jacobian: dx(T)/dlambda (2n, s), or None when not asked for.
-        penalty_gradient: dx_pen(T)/dlambda (s,), or None.
-        regularization_gradient: dx_reg(T)/dlambda (s,), or None.
+        jacobian: dx(T)/dlambda (2n, s), or None when not asked for; with the state
+            sensitivity d(x(T))/d(x0, lambda) (2n, 2n + s).
+        penalty_gradient: dx_pen(T)/dlambda (s,) (or d/d(x0, lambda)), or None.
+        regularization_gradient: dx_reg(T)/dlambda (s,) (or d/d(x0, lambda)), or None.
     """
 
     t: np.ndarray
@@ -65,15 +66,20 @@ class Trajectory(NamedTuple):
 class EndPointMap:
     """lambda -> (x(T), x_pen(T), x_reg(T)) by explicit Runge-Kutta, with its exact discrete Jacobian.
 
+    Over a part [t_start, t_stop] of the horizon, and with the initial state as a further
+    argument, it is one segment of a multiple-shooting map (:mod:`uaplan.shooting`).
+
     Args:
         system: The control system (5).
         basis: Control basis defining P(t).
-        x0: Initial state (2n,).
-        steps: Number of steps on [0, T].
+        x0: Initial state (2n,) (a call may give another).
+        steps: Number of steps on [t_start, t_stop].
         penalty: Bound penalty of (10) (may hold no bound).
         integrator: The Runge-Kutta scheme (default RK4).
         kernel: ``auto`` (the compiled kernel when built), ``python`` (the reference loop below)
             or ``compiled``.
+        t_start: Start of the integrated interval [s] (default 0).
+        t_stop: Its end [s] (default the horizon T).
     """
 
     def __init__(
@@ -85,6 +91,8 @@ class EndPointMap:
         penalty: Penalty,
         integrator: ButcherTableau = RK4,
         kernel: str = "auto",
+        t_start: float = 0.0,
+        t_stop: float | None = None,
     ):
         if isinstance(steps, bool) or not isinstance(steps, (int, np.integer)) or steps < 1:
             raise ValueError(f"steps must be a positive integer, got {steps!r}")
@@ -96,11 +104,14 @@ class EndPointMap:
         self.x0.setflags(write=False)
         self.steps = int(steps)
         self.horizon = basis.horizon
-        self.h = self.horizon / self.steps
+        t_stop = self.horizon if t_stop is None else float(t_stop)
+        if not 0.0 <= t_start < t_stop <= self.horizon * (1 + 1e-12):
+            raise ValueError(f"need 0 <= t_start < t_stop <= T = {self.horizon}, got [{t_start}, {t_stop}]")
+        self.h = (t_stop - t_start) / self.steps
         self.m = system.control_dim
         self.n = system.state_dim
         self.parameter_size = basis.parameter_size(self.m)
-        self.t = np.linspace(0.0, self.horizon, self.steps + 1)
+        self.t = np.linspace(t_start, t_stop, self.steps + 1)
         # phi at every stage time t_k + c_i h, and at the grid points for the reported controls.
         stage_times = self.t[:-1, None] + self.h * integrator.c[None, :]
         self._phi = basis.values(stage_times)  # (steps, stages, k)
@@ -114,7 +125,7 @@ class EndPointMap:
             stages = integrator.stages
             self._compiled_args = (
                 self._phi.reshape(self.steps * stages, basis.n_functions),
-                np.ascontiguousarray(integrator.a), np.asarray(integrator.b), self.h, self.x0,
+                np.ascontiguousarray(integrator.a), np.asarray(integrator.b), self.h,
                 [int(k) for k in penalty.kind], [int(i) for i in penalty.index], penalty.lower, penalty.upper,
                 penalty.beta,
             )
@@ -127,29 +138,39 @@ class EndPointMap:
         """lambda as one row of basis coefficients per control."""
         return np.asarray(lam, float).reshape(self.m, self.basis.n_functions)
 
-    def __call__(self, lam: np.ndarray, jacobian: bool = False) -> Trajectory:
+    def __call__(self, lam: np.ndarray, jacobian: bool = False, x0: np.ndarray | None = None,
+                 state_sensitivity: bool = False) -> Trajectory:
         """Integrate the regularized system (11) for parameters lambda.
 
         Args:
             lam: Control parameters (s,).
             jacobian: Also integrate the variational equations (Eq. (18)).
+            x0: Initial state (2n,) instead of the map's own.
+            state_sensitivity: The derivatives also with respect to x0: the Jacobian is then
+                (2n, 2n + s), d/dx0 first, and the penalty and regularization gradients (2n + s,).
         """
         lam = np.asarray(lam, float)
         if lam.shape != (self.parameter_size,):
             raise ValueError(f"lambda must have length {self.parameter_size}, got shape {lam.shape}")
+        x0 = self.x0 if x0 is None else np.asarray(x0, float)
+        if x0.shape != (self.n,):
+            raise ValueError(f"x0 must have length {self.n}, got shape {x0.shape}")
+        lead = self.n if (jacobian and state_sensitivity) else 0
         if self._compiled is not None:
-            return self._integrate_compiled(lam, jacobian)
-        return self._integrate(lam, jacobian)
+            return self._integrate_compiled(lam, jacobian, x0, lead)
+        return self._integrate(lam, jacobian, x0, lead)
 
-    def _integrate_compiled(self, lam: np.ndarray, jacobian: bool) -> Trajectory:
+    def _integrate_compiled(self, lam: np.ndarray, jacobian: bool, x0: np.ndarray, lead: int) -> Trajectory:
         U = self.controls(lam).reshape(self.steps * self.integrator.stages, self.m)
-        X, S, pen, reg, dpen, dreg = self._compiled.integrate(U, *self._compiled_args, jacobian)
+        phi, a, b, h, *penalty = self._compiled_args
+        X, S, pen, reg, dpen, dreg = self._compiled.integrate(U, phi, a, b, h, x0, *penalty, jacobian, lead > 0)
         u = self._phi_grid @ self._coefficients(lam).T
         return Trajectory(self.t, X, u, float(pen), float(reg), S, dpen, dreg)
 
     # ----------------------------------------------------------------------------------------
-    def _integrate(self, lam: np.ndarray, jacobian: bool) -> Trajectory:
-        h, n, s = self.h, self.n, self.parameter_size
+    def _integrate(self, lam: np.ndarray, jacobian: bool, x0: np.ndarray, lead: int) -> Trajectory:
+        h, n = self.h, self.n
+        s = lead + self.parameter_size  # columns: d/dx0 (lead of them), then d/dlambda
         m, nf = self.m, self.basis.n_functions
         system, penalty = self.system, self.penalty
 
@@ -161,8 +182,10 @@ class EndPointMap:
         U = self.controls(lam)
         phi = self._phi
         X = np.empty((self.steps + 1, n))
-        X[0] = x = self.x0
-        S = np.zeros((n, s)) if jacobian else None  # dx/dlambda
+        X[0] = x = x0
+        S = np.zeros((n, s)) if jacobian else None  # dx/d(x0, lambda)
+        if jacobian and lead:
+            S[:, :lead] = np.eye(n)
         pen = reg = 0.0
         dpen = np.zeros(s)
         dreg = np.zeros(s)
@@ -180,7 +203,8 @@ class EndPointMap:
                             Ss = Ss + ha * dks[j]
                         ki, A, B = system.dynamics_and_jacobians(xs, Uk[i])
                         # B P(t): column block c of P(t) is e_c phi(t)^T.
-                        dki = A @ Ss + (B[:, :, None] * phik[i][None, None, :]).reshape(n, m * nf)
+                        dki = A @ Ss
+                        dki[:, lead:] += (B[:, :, None] * phik[i][None, None, :]).reshape(n, m * nf)
                         dks.append(dki)
                         if w:
                             dS_sum += w * dki
@@ -189,7 +213,8 @@ class EndPointMap:
                                 pv, gx, gu = penalty.value_and_gradient(xs, Uk[i], *torque(xs, Uk[i]))
                                 pen += w * pv
                                 # du/dlambda = P(t): control c's block is phi(t)^T
-                                dpen += w * (gx @ Ss + (gu[:, None] * phik[i][None, :]).ravel())
+                                dpen += w * (gx @ Ss)
+                                dpen[lead:] += w * (gu[:, None] * phik[i][None, :]).ravel()
                     else:
                         for j, ha in coupling:
                             xs = xs + ha * ks[j]

@@ -56,6 +56,7 @@ from .errors import ModelError
 from .goals import StateGoal
 from .problem import Problem
 from .result import PlanResult, Status
+from .shooting import ShootingEvaluation, ShootingMap
 from .verification import verify
 
 #: Smallest step factor tried before the iteration is declared stalled.
@@ -109,30 +110,35 @@ class ImbalancedJacobianPlanner:
         self.problem = problem
         self.settings = problem.settings
         self.callback = callback
-        self.end_point_map = problem.end_point_map()
+        #: The paper's end-point map (single shooting) and, with ``settings.segments`` > 1, the
+        #: lifted multiple-shooting map the iteration starts on.
+        self.end_point_map = ShootingMap(problem, 1)
+        self.shooting_map = ShootingMap(problem, self.settings.segments) if self.settings.segments > 1 else None
         self._has_bounds = bool(problem.penalty)
         self._target = self.settings.penalty_target * self.settings.tolerance
         self._first_trial_taken = True
 
     # ----------------------------------------------------------------------------------------
-    def error(self, trajectory: Trajectory) -> np.ndarray:
+    def error(self, evaluation: ShootingEvaluation) -> np.ndarray:
         """Extended-system error e of Eq. (12), with the penalty row in log form.
 
-        Its first rows are the goal's k(x(T)) - y_d (for a state goal x(T) - x_d)."""
-        e = self.problem.target.error(trajectory.final_state)
+        Its rows: the multiple-shooting defects (none for single shooting), the goal's
+        k(x(T)) - y_d (for a state goal x(T) - x_d), the penalty row."""
+        e = np.concatenate((evaluation.defects, self.problem.target.error(evaluation.final_state)))
         if self._has_bounds:
-            excess = trajectory.penalty / self._target
+            excess = evaluation.penalty / self._target
             e = np.append(e, math.log(excess) if excess > 1.0 else 0.0)
         return e
 
-    def jacobian(self, trajectory: Trajectory) -> np.ndarray:
-        """Regularized-system Jacobian J of Eq. (18), dk/dx dx(T)/dlambda for the goal's rows; the
-        penalty row only near a bound."""
-        J = self.problem.target.jacobian(trajectory.final_state) @ trajectory.jacobian
-        if self._has_bounds and trajectory.penalty > ROW_ACTIVATION * self._target:
+    def jacobian(self, evaluation: ShootingEvaluation) -> np.ndarray:
+        """Regularized-system Jacobian J of Eq. (18): the defects' rows, dk/dx dx(T)/dz for the
+        goal's rows, the penalty row only near a bound."""
+        J = np.vstack((evaluation.defect_jacobian,
+                       self.problem.target.jacobian(evaluation.final_state) @ evaluation.jacobian))
+        if self._has_bounds and evaluation.penalty > ROW_ACTIVATION * self._target:
             rho = self.settings.regularization * self._target
-            row = trajectory.penalty_gradient + rho * trajectory.regularization_gradient
-            J = np.vstack((J, row / trajectory.penalty))
+            row = evaluation.penalty_gradient + rho * evaluation.regularization_gradient
+            J = np.vstack((J, row / evaluation.penalty))
         return J
 
     @staticmethod
@@ -145,8 +151,8 @@ class ImbalancedJacobianPlanner:
         return d
 
     # ----------------------------------------------------------------------------------------
-    def _search(self, lam, d, alpha, current, best):
-        """Step search: (alpha, trajectory, error, norm, downhill, trials), or None when stalled.
+    def _search(self, shooting, z, d, alpha, current, best):
+        """Step search: (alpha, evaluation, error, norm, downhill, trials), or None when stalled.
 
         Trials are integrated with the sensitivities only while the first trial tends to be
         taken (then the accepted trial already carries its Jacobian); while trials tend to fail,
@@ -159,7 +165,7 @@ class ImbalancedJacobianPlanner:
         found = None
         while trial >= MIN_STEP:
             trials += 1
-            candidate = self.end_point_map(lam + trial * d, jacobian=with_jacobian)
+            candidate = shooting(z + trial * d, jacobian=with_jacobian)
             if candidate.finite:
                 e = self.error(candidate)
                 norm = float(np.linalg.norm(e))
@@ -177,57 +183,79 @@ class ImbalancedJacobianPlanner:
             return None
         step, candidate, e, norm, downhill = found
         if candidate.jacobian is None:
-            candidate = self.end_point_map(lam + step * d, jacobian=True)
+            candidate = shooting(z + step * d, jacobian=True)
             if not candidate.finite:  # the sensitivities overflowed where the motion did not
                 return None
         return step, candidate, e, norm, downhill, trials
 
+    def _iterate(self, shooting, z, evaluation, history, budget):
+        """The iteration (19) on ``shooting`` from z: (status, z, evaluation) after at most
+        ``budget`` iterations; ``history`` collects (norm, step) pairs and numbers the reports."""
+        settings = self.settings
+        e = self.error(evaluation)
+        norm = float(np.linalg.norm(e))
+        if not history:
+            history.append((norm, 0.0))
+            self._report(0, norm, evaluation, 0.0, 1)
+        alpha, best = settings.gamma, norm
+        self._first_trial_taken = True
+        for _ in range(budget):
+            if norm <= settings.tolerance:
+                return Status.CONVERGED, z, evaluation
+            d = self.direction(self.jacobian(evaluation), e)
+            found = self._search(shooting, z, d, alpha, norm, best)
+            if found is None:
+                return Status.STALLED, z, evaluation
+            alpha, evaluation, e, norm, downhill, trials = found
+            z = z + alpha * d
+            history.append((norm, alpha))
+            best = min(best, norm)
+            self._report(len(history) - 1, norm, evaluation, alpha, trials)
+            alpha = min(2.0 * alpha, settings.max_step) if downhill else 0.5 * alpha
+        return (Status.CONVERGED if norm <= settings.tolerance else Status.MAX_ITERATIONS), z, evaluation
+
     def solve(self) -> PlanResult:
-        """Run the iteration; the result carries a status instead of raising on failure."""
+        """Run the iteration; the result carries a status instead of raising on failure.
+
+        With ``settings.segments`` > 1 it first converges the multiple-shooting problem
+        (:mod:`uaplan.shooting`), then finishes on the single-shooting map from its lambda (a
+        step or two: the defects are already below the tolerance), so that lambda alone is the
+        plan to the tolerance.
+        """
         settings, problem = self.settings, self.problem
         started = time.perf_counter()
         lam = np.array(problem.initial, dtype=float)
-        trajectory = self.end_point_map(lam, jacobian=True)
-        norms: list[float] = []
-        steps_taken: list[float] = []
-        if not trajectory.finite:
+        evaluation = self.end_point_map(lam, jacobian=True)
+        history: list[tuple[float, float]] = []
+        if not evaluation.finite:
             status = Status.DIVERGED
         else:
-            check_gram_rank(problem, trajectory.jacobian, trajectory.final_state)
-            status = Status.MAX_ITERATIONS
-            e = self.error(trajectory)
-            norms.append(float(np.linalg.norm(e)))
-            steps_taken.append(0.0)
-            self._report(0, norms[-1], trajectory, 0.0, 1)
-            alpha, best = settings.gamma, norms[-1]
-            for iteration in range(1, settings.max_iterations + 1):
-                if norms[-1] <= settings.tolerance:
-                    break
-                d = self.direction(self.jacobian(trajectory), e)
-                found = self._search(lam, d, alpha, norms[-1], best)
-                if found is None:
-                    status = Status.STALLED
-                    break
-                alpha, trajectory, e, norm, downhill, trials = found
-                lam = lam + alpha * d
-                norms.append(norm)
-                steps_taken.append(alpha)
-                best = min(best, norm)
-                self._report(iteration, norm, trajectory, alpha, trials)
-                alpha = min(2.0 * alpha, settings.max_step) if downhill else 0.5 * alpha
-            if norms[-1] <= settings.tolerance:
-                status = Status.CONVERGED
+            check_gram_rank(problem, evaluation.jacobian, evaluation.final_state)
+            status = Status.CONVERGED
+            if self.shooting_map is not None:
+                lifted = self.shooting_map
+                z = lifted.initial_point(lam, evaluation.trajectory)
+                status, z, _ = self._iterate(lifted, z, lifted(z, jacobian=True), history, settings.max_iterations)
+                lam = z[: problem.parameter_size]
+                evaluation = self.end_point_map(lam, jacobian=True)
+            if status is Status.CONVERGED and evaluation.finite:
+                budget = settings.max_iterations - (len(history) - 1 if history else 0)
+                status, lam, evaluation = self._iterate(self.end_point_map, lam, evaluation, history, budget)
+            elif not evaluation.finite:
+                status = Status.DIVERGED
         elapsed = time.perf_counter() - started
-        return PlanResult.build(
-            problem, lam, trajectory, status, np.array(norms), np.array(steps_taken), elapsed, verify(problem, lam)
-        )
+        norms = np.array([n for n, _ in history])
+        steps = np.array([a for _, a in history])
+        return PlanResult.build(problem, lam, evaluation.trajectory, status, norms, steps, elapsed,
+                                verify(problem, lam))
 
-    def _report(self, iteration: int, norm: float, trajectory: Trajectory, alpha: float, trials: int) -> None:
+    def _report(self, iteration: int, norm: float, evaluation: ShootingEvaluation, alpha: float, trials: int) -> None:
         if self.callback is not None:
-            end_point_error = float(np.linalg.norm(self.problem.target.error(trajectory.final_state)))
+            end_point_error = float(np.linalg.norm(self.problem.target.error(evaluation.final_state)))
+            trajectory = evaluation.trajectory
             margin = min((b.margin(self._bounded_values(b, trajectory)) for b in self.problem.bounds),
                          default=math.inf)
-            self.callback(Iteration(iteration, norm, end_point_error, trajectory.penalty, alpha, trials, margin))
+            self.callback(Iteration(iteration, norm, end_point_error, evaluation.penalty, alpha, trials, margin))
 
     #: Grid points at which the progress report evaluates torques (they cost a dynamics call each).
     _TORQUE_SAMPLES = 101

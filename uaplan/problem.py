@@ -43,6 +43,9 @@ class SolverSettings:
             ``rk8``; a higher order needs fewer steps for the same accuracy.
         kernel: ``auto`` (the compiled kernel when it was built), ``python`` (the reference) or
             ``compiled``.
+        segments: Shooting segments: 1 (the default) is the paper's single shooting; S > 1 first
+            solves with the states at S - 1 interior nodes as further unknowns, started on the
+            straight line from start to goal (:mod:`uaplan.shooting`); ``steps`` are shared out.
     """
 
     gamma: float = 0.5
@@ -55,6 +58,7 @@ class SolverSettings:
     penalty_target: float = 0.5
     integrator: str = "rk4"
     kernel: str = "auto"
+    segments: int = 1
 
     def __post_init__(self):
         def positive(name, integer=False):
@@ -75,7 +79,7 @@ class SolverSettings:
 
         for name in ("gamma", "tolerance", "beta", "regularization", "max_step", "penalty_target"):
             positive(name)
-        for name in ("max_iterations", "steps"):
+        for name in ("max_iterations", "steps", "segments"):
             positive(name, integer=True)
         if self.gamma > self.max_step:
             raise TaskError("solver.gamma", self.gamma, f"must not exceed solver.max_step = {self.max_step}")

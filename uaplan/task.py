@@ -32,7 +32,7 @@ BOUND_KEYS = ("joint", "quantity", "lower", "upper", "urdf_limit")
 QUANTITIES = {"position": "state", "velocity": "state", "acceleration": "control", "torque": "torque"}
 CONTROL_KEYS = ("basis", *(cls.size_key for cls in BASES.values()), "initial")
 SOLVER_KEYS = tuple(SolverSettings.__dataclass_fields__)
-INTEGER_SOLVER_KEYS = ("max_iterations", "steps")
+INTEGER_SOLVER_KEYS = ("max_iterations", "steps", "segments")
 
 _OPERATORS = {
     ast.Add: operator.add,

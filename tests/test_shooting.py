@@ -1,0 +1,90 @@
+"""Multiple shooting: the lifted map's exact Jacobian, and plans that start on it."""
+
+import os
+
+import numpy as np
+import pytest
+from conftest import EXAMPLES, finite_difference, pr_robot
+
+from uaplan import Bound, FourierBasis, Problem, SolverSettings, load_task, plan
+from uaplan.shooting import ShootingMap
+
+
+def lifted_problem(kernel):
+    bounds = [Bound(0, -0.05, 0.05, "cart"), Bound(0, -0.5, 0.5, "force", "torque"), Bound(0, -2, 2, "u", "control")]
+    settings = SolverSettings(steps=90, kernel=kernel, segments=3)
+    return Problem(pr_robot(0.02), [0, 0, -np.pi / 2, 0], [0.02, 0, np.pi / 2, 0], FourierBasis(3, 1.0), bounds,
+                   settings=settings)
+
+
+@pytest.mark.parametrize("kernel", ["python", "compiled"])
+def test_lifted_jacobian_is_the_derivative_of_the_lifted_map(kernel, rng):
+    from uaplan.kernel import compiled_available
+
+    if kernel == "compiled" and not compiled_available():
+        pytest.skip("compiled kernel not built")
+    problem = lifted_problem(kernel)
+    shooting = ShootingMap(problem, 3)
+    assert shooting.size == 7 + 2 * 4
+    lam = rng.normal(scale=0.7, size=7)
+    reference = problem.end_point_map()(lam)
+    z = shooting.initial_point(lam, reference)
+    z[7:] += rng.normal(scale=0.05, size=8)  # nodes off the motion: the defects are not zero
+    ev = shooting(z, jacobian=True)
+    assert ev.penalty > 1e-3 and np.abs(ev.defects).max() > 1e-3
+
+    def outputs(v):
+        e = shooting(v)
+        return np.concatenate((e.defects, e.final_state, [e.penalty, e.regularization]))
+
+    J = np.vstack((ev.defect_jacobian, ev.jacobian, ev.penalty_gradient, ev.regularization_gradient))
+    np.testing.assert_allclose(J, finite_difference(outputs, z, h=1e-6), rtol=0, atol=3e-7 * max(1.0, np.abs(J).max()))
+
+
+def test_consistent_nodes_reproduce_single_shooting(rng):
+    problem = lifted_problem("auto")
+    shooting = ShootingMap(problem, 3)
+    lam = rng.normal(scale=0.5, size=7)
+    single = ShootingMap(problem, 1)(lam)
+    # nodes where the single-shooting motion passes: no defects, the same end point and penalty
+    z = shooting.initial_point(lam, problem.with_settings(steps=90).end_point_map()(lam))
+    nodes = ShootingMap(problem, 1).maps[0](lam).x[[30, 60]]
+    z[7:] = nodes.ravel()
+    lifted = shooting(z)
+    np.testing.assert_allclose(lifted.defects, 0.0, atol=1e-12)
+    np.testing.assert_allclose(lifted.final_state, single.final_state, atol=1e-12)
+    assert lifted.penalty == pytest.approx(single.penalty, rel=1e-10)
+
+
+def test_straight_line_nodes_for_a_state_goal():
+    problem = lifted_problem("auto")
+    shooting = ShootingMap(problem, 4)
+    z = shooting.initial_point(problem.initial, problem.end_point_map()(problem.initial))
+    _, nodes = shooting.split(z)
+    np.testing.assert_allclose(nodes[2], problem.start + 0.5 * (problem.goal - problem.start))
+
+
+def test_multiple_shooting_plans_the_swing_up_in_a_few_iterations():
+    problem = load_task(os.path.join(EXAMPLES, "pr_frictionless.yaml")).problem
+    single = plan(problem.with_settings(integrator="rk8", steps=40))
+    lifted = plan(problem.with_settings(integrator="rk8", steps=40, segments=4))
+    assert single.success and lifted.success, lifted.message
+    assert lifted.iterations <= 12 < single.iterations  # 7 against 59
+    v = lifted.verification
+    assert v.terminal_error < 1e-6 and v.bounds_held
+    np.testing.assert_allclose(v.x[-1], problem.goal, atol=1e-6)
+    assert np.all(np.diff(lifted.error_norms[-3:]) < 0)  # it ends converging
+
+
+def test_multiple_shooting_with_a_task_space_goal_starts_on_lambda0s_motion():
+    problem = load_task(os.path.join(EXAMPLES, "rr_reach.yaml")).problem.with_settings(segments=2)
+    result = plan(problem)
+    assert result.success, result.message
+    assert result.verification.terminal_error < 1e-6
+
+
+def test_segments_must_be_a_positive_integer():
+    from uaplan import TaskError
+
+    with pytest.raises(TaskError, match="solver.segments"):
+        SolverSettings(segments=0)
