@@ -12,3 +12,83 @@ def test_sampling_step_by_step_equals_scipys_dense_output():
     t = np.concatenate((np.linspace(0.0, 3.0, 5001), sol.t))  # include the step times themselves
     t.sort()
     np.testing.assert_allclose(_sample(sol, t), sol.sol(t).T, rtol=0, atol=1e-13)
+
+
+# ---- the compiled re-simulation against scipy's ---------------------------------------------------
+import os  # noqa: E402
+
+import pytest  # noqa: E402
+from conftest import EXAMPLES  # noqa: E402
+
+from uaplan import BSplineBasis, LegendreBasis, Problem, load_task, plan, verify  # noqa: E402
+from uaplan import verification  # noqa: E402
+from uaplan.kernel import compiled_available  # noqa: E402
+
+needs_kernel = pytest.mark.skipif(not compiled_available() and not os.environ.get("UAPLAN_REQUIRE_KERNEL"),
+                                  reason="compiled kernel not built")
+
+
+def planned(name, basis=None):
+    problem = load_task(os.path.join(EXAMPLES, name)).problem
+    if basis is not None:
+        problem = Problem(problem.robot, problem.start, problem.goal, basis, problem.bounds, None, problem.settings)
+    result = plan(problem)
+    assert result.success
+    return problem, result.lam
+
+
+@needs_kernel
+@pytest.mark.parametrize("name, basis", [
+    ("pr_frictionless.yaml", None),
+    ("rr_actuator_limits.yaml", None),  # state, control and torque bounds: torques from the kernel
+    ("continuous_revolution.yaml", None),
+    ("ur5_passive_wrist.yaml", None),
+    ("rr_friction.yaml", LegendreBasis(8, 2.0)),
+    ("rr_friction.yaml", BSplineBasis(7, 2.0)),
+])
+def test_compiled_resimulation_equals_scipys(name, basis):
+    problem, lam = planned(name, basis)
+    a, b = verify(problem, lam, "scipy"), verify(problem, lam, "compiled")
+    assert b.message.startswith("compiled") and not a.message.startswith("compiled")
+    scale = max(1.0, np.abs(a.x).max())
+    np.testing.assert_allclose(b.x, a.x, rtol=0, atol=1e-9 * scale)
+    assert b.terminal_error == pytest.approx(a.terminal_error, rel=1e-3, abs=1e-10)
+    for x, y in zip(a.bounds, b.bounds):
+        assert (x.label, x.held) == (y.label, y.held)
+        assert abs(x.minimum - y.minimum) < 1e-8 and abs(x.maximum - y.maximum) < 1e-8
+
+
+@needs_kernel
+def test_a_disagreeing_compiled_model_hands_over_to_scipy(monkeypatch):
+    problem, lam = planned("rr_friction.yaml")
+    monkeypatch.setattr(verification, "_spot_check", lambda *args: False)
+    assert not verify(problem, lam).message.startswith("compiled")
+
+
+def test_the_spot_check_catches_wrong_dynamics():
+    problem, lam = planned("rr_friction.yaml")
+    x = verify(problem, lam, "scipy").x
+    u = problem.basis.values(np.zeros(len(verification.SPOT_CHECKS))) @ lam.reshape(1, -1).T
+
+    class Wrong:
+        @staticmethod
+        def derivative(state, control):
+            return problem.system.dynamics(state, control) * (1 + 1e-6)
+
+    class Right:
+        @staticmethod
+        def derivative(state, control):
+            return problem.system.dynamics(state, control)
+
+    assert verification._spot_check(Right, problem.system, x, u)
+    assert not verification._spot_check(Wrong, problem.system, x, u)
+
+
+@needs_kernel
+def test_compiled_resimulation_reports_a_motion_that_is_not_finite():
+    problem, lam = planned("pr_friction.yaml")
+    lam = lam.copy()
+    lam[3] = np.inf
+    result = verify(problem, lam, "compiled")
+    assert not result.success and result.terminal_error == np.inf and "not finite" in result.message
+    assert all(not b.held for b in result.bounds)

@@ -5,7 +5,9 @@
 // The Pinocchio model is rebuilt here from its joints, placements and inertias (passed from the
 // Python model), so no Pinocchio object crosses the language boundary and the module does not
 // depend on the binary interface of the installed Pinocchio: only its headers are used.
+#include <algorithm>
 #include <cmath>
+#include <string>
 #include <limits>
 #include <stdexcept>
 #include <vector>
@@ -284,7 +286,191 @@ class Kernel {
     return py::make_tuple(X, S, h * pen, h * reg, Vector(h * dpen), Vector(h * dreg));
   }
 
+  // x' = f(x) + G(x) u at one state (for the verification's spot check against the Python model).
+  Vector derivative(const Vector& x, const Vector& u) {
+    Vector dx(n_);
+    dynamics(x, u, dx, false, false);
+    return dx;
+  }
+
+  // The dense re-simulation of verification.py in compiled form: scipy's DOP853 (adaptive steps,
+  // error estimate of orders 5 and 3, 7th-order dense output; tableau passed from
+  // scipy.integrate._ivp.dop853_coefficients) under the continuous control u(t) = C phi(t), with the
+  // states (and, when asked, the torques) at the sorted sample times.  Returns (X samples, x(T),
+  // tau samples or None, function evaluations, message or None when it failed).
+  py::tuple resimulate(const Matrix& C, int basis_kind, const Vector& basis_params, double T, const Vector& x0,
+                       double rtol, double atol, const Vector& samples, const Matrix& A, const Vector& Bw,
+                       const Vector& Cn, const Vector& E3, const Vector& E5, const Matrix& D, bool torque) {
+    const Index stages = Bw.size();      // 12
+    const Index extended = Cn.size();    // 16
+    const Index nf = C.cols();
+    Vector phi(nf), u(m_);
+    long nfev = 0;
+    auto rhs = [&](double t, const Vector& x, Vector& dx) {
+      basis_values(basis_kind, basis_params, T, t, phi);
+      u.noalias() = C * phi;
+      dynamics(x, u, dx, false, false);
+      ++nfev;
+    };
+    auto rms = [](const Vector& v) { return v.norm() / std::sqrt(static_cast<double>(v.size())); };
+    const Index K = samples.size();
+    Matrix X(K, n_), TAU(torque ? K : 0, m_);
+    X.setConstant(std::numeric_limits<double>::quiet_NaN());
+    std::vector<Vector> k(extended + 1, Vector(n_));
+    Vector y = x0, f(n_), y_new(n_), f_new(n_), scale(n_), dy(n_), err5(n_), err3(n_), ys(n_), dummy(n_);
+    rhs(0.0, y, f);
+    // initial step (Hairer, Norsett & Wanner II.4; scipy's select_initial_step, order 7)
+    scale = (atol + y.array().abs() * rtol).matrix();
+    const double d0 = rms((y.array() / scale.array()).matrix()), d1 = rms((f.array() / scale.array()).matrix());
+    double h0 = (d0 < 1e-5 || d1 < 1e-5) ? 1e-6 : 0.01 * d0 / d1;
+    h0 = std::min(h0, T);
+    Vector y1 = y + h0 * f, f1(n_);
+    rhs(h0, y1, f1);
+    const double d2 = rms(((f1 - f).array() / scale.array()).matrix()) / h0;
+    const double h1 = (d1 <= 1e-15 && d2 <= 1e-15) ? std::max(1e-6, h0 * 1e-3)
+                                                  : std::pow(0.01 / std::max(d1, d2), 1.0 / 8.0);
+    double h_abs = std::min({100 * h0, h1, T});
+    double t = 0.0;
+    Index next = 0;  // next sample to fill
+    const double exponent = -1.0 / 8.0, safety = 0.9, min_factor = 0.2, max_factor = 10.0;
+    Matrix F(7, n_);
+    while (t < T) {
+      const double min_step = 10 * std::abs(std::nextafter(t, std::numeric_limits<double>::infinity()) - t);
+      if (h_abs < min_step) h_abs = min_step;
+      bool accepted = false, rejected = false;
+      double h = 0.0, t_new = 0.0;
+      while (!accepted) {
+        if (h_abs < min_step) return failed(X, "required step size is less than spacing between numbers", nfev);
+        h = h_abs;
+        t_new = t + h;
+        if (t_new > T) t_new = T;
+        h = t_new - t;
+        h_abs = std::abs(h);
+        k[0] = f;
+        for (Index st = 1; st < stages; ++st) {
+          dy.setZero();
+          for (Index j = 0; j < st; ++j) dy += A(st, j) * k[j];
+          ys = y + h * dy;
+          rhs(t + Cn[st] * h, ys, k[st]);
+        }
+        dy.setZero();
+        for (Index j = 0; j < stages; ++j) dy += Bw[j] * k[j];
+        y_new = y + h * dy;
+        rhs(t + h, y_new, f_new);
+        k[stages] = f_new;
+        if (!y_new.allFinite()) return failed(X, "the motion is not finite", nfev);
+        scale = (atol + y.array().abs().max(y_new.array().abs()) * rtol).matrix();
+        err5.setZero();
+        err3.setZero();
+        for (Index j = 0; j <= stages; ++j) {
+          err5 += E5[j] * k[j];
+          err3 += E3[j] * k[j];
+        }
+        const double e5 = (err5.array() / scale.array()).matrix().squaredNorm();
+        const double e3 = (err3.array() / scale.array()).matrix().squaredNorm();
+        double error_norm = 0.0;
+        if (e5 != 0.0 || e3 != 0.0) error_norm = h_abs * e5 / std::sqrt((e5 + 0.01 * e3) * n_);
+        if (error_norm < 1) {
+          double factor = error_norm == 0 ? max_factor : std::min(max_factor, safety * std::pow(error_norm, exponent));
+          if (rejected) factor = std::min(1.0, factor);
+          h_abs *= factor;
+          accepted = true;
+        } else {
+          h_abs *= std::max(min_factor, safety * std::pow(error_norm, exponent));
+          rejected = true;
+        }
+      }
+      if (next < K && samples[next] <= t_new) {  // dense output of this step (3 extra stages)
+        for (Index st = stages + 1; st < extended; ++st) {
+          dy.setZero();
+          for (Index j = 0; j < st; ++j) dy += A(st, j) * k[j];
+          ys = y + h * dy;
+          rhs(t + Cn[st] * h, ys, k[st]);
+        }
+        const Vector delta = y_new - y;
+        F.row(0) = delta.transpose();
+        F.row(1) = (h * k[0] - delta).transpose();
+        F.row(2) = (2 * delta - h * (f_new + k[0])).transpose();
+        for (Index r = 0; r < 4; ++r) {
+          dy.setZero();
+          for (Index j = 0; j < extended; ++j) dy += D(r, j) * k[j];
+          F.row(3 + r) = (h * dy).transpose();
+        }
+        while (next < K && samples[next] <= t_new) {
+          const double xi = (samples[next] - t) / h;
+          Vector out = Vector::Zero(n_);
+          for (Index i = 0; i < 7; ++i) {  // reversed(F), times x and (1 - x) alternately
+            out += F.row(6 - i).transpose();
+            out *= (i % 2 == 0) ? xi : (1 - xi);
+          }
+          out += y;
+          X.row(next) = out.transpose();
+          if (torque) {
+            basis_values(basis_kind, basis_params, T, samples[next], phi);
+            u.noalias() = C * phi;
+            dynamics(out, u, dummy, false, true);
+            TAU.row(next) = tau_.transpose();
+          }
+          ++next;
+        }
+      }
+      t = t_new;
+      y = y_new;
+      f = f_new;
+    }
+    py::object tau_out = torque ? py::object(py::cast(TAU)) : py::object(py::none());
+    return py::make_tuple(X, y, tau_out, nfev, py::none());
+  }
+
  private:
+  static py::tuple failed(const Matrix& X, const char* message, long nfev) {
+    return py::make_tuple(X, py::none(), py::none(), nfev, std::string(message));
+  }
+
+  // phi(t) of uaplan/bases: 0 Fourier (params: omega), 1 Legendre, 2 cubic B-spline (params: the
+  // clamped knot vector).  The size is phi's.
+  static void basis_values(int kind, const Vector& params, double T, double t, Vector& phi) {
+    const Index nf = phi.size();
+    if (kind == 0) {
+      const double omega = params[0];
+      phi[0] = 1.0;
+      for (Index k = 1; 2 * k < nf + 1; ++k) {
+        phi[2 * k - 1] = std::sin(k * omega * t);
+        phi[2 * k] = std::cos(k * omega * t);
+      }
+    } else if (kind == 1) {
+      const double s = 2.0 * t / T - 1.0;
+      phi[0] = 1.0;
+      if (nf > 1) phi[1] = s;
+      for (Index k = 1; k + 1 < nf; ++k) phi[k + 1] = ((2 * k + 1) * s * phi[k] - k * phi[k - 1]) / (k + 1);
+    } else {  // Cox-de Boor on the span of t (The NURBS Book, A2.2), degree 3
+      const Vector& U = params;
+      const int p = 3;
+      const Index n = U.size() - p - 1;  // functions
+      const double x = std::min(std::max(t, U[p]), U[n]);
+      Index span = n - 1;
+      if (x < U[n]) {
+        span = p;
+        while (span < n - 1 && !(U[span] <= x && x < U[span + 1])) ++span;
+      }
+      double N[p + 1], left[p + 1], right[p + 1];
+      N[0] = 1.0;
+      for (int j = 1; j <= p; ++j) {
+        left[j] = x - U[span + 1 - j];
+        right[j] = U[span + j] - x;
+        double saved = 0.0;
+        for (int r = 0; r < j; ++r) {
+          const double temp = N[r] / (right[r + 1] + left[j - r]);
+          N[r] = saved + right[r + 1] * temp;
+          saved = left[j - r] * temp;
+        }
+        N[j] = saved;
+      }
+      phi.setZero();
+      for (int j = 0; j <= p; ++j) phi[span - p + j] = N[j];
+    }
+  }
+
   pinocchio::Model model_;
   pinocchio::Data data_;
   IndexVector idx_a_, idx_b_, pos_in_x_, vel_in_x_, idx_q_;
@@ -307,5 +493,7 @@ PYBIND11_MODULE(_kernel, module) {
                     const Vector&, const Matrix&, const std::vector<Matrix>&, const Vector&, const Vector&,
                     const IndexVector&, const IndexVector&, const IndexVector&, const IndexVector&,
                     const IndexVector&>())
-      .def("integrate", &Kernel::integrate);
+      .def("integrate", &Kernel::integrate)
+      .def("resimulate", &Kernel::resimulate)
+      .def("derivative", &Kernel::derivative);
 }

@@ -55,7 +55,7 @@ class Bound:
                 f"bound {self.label!r}: lower must be < upper, got lower={self.lower}, upper={self.upper}"
             )
 
-    def values(self, x: np.ndarray, u: np.ndarray, tau: np.ndarray | None = None) -> np.ndarray:
+    def values(self, x: np.ndarray, u: np.ndarray | None, tau: np.ndarray | None = None) -> np.ndarray:
         """The bounded quantity along a motion: states x (K, 2n), controls u (K, m), torques tau."""
         if self.kind == "state":
             return np.asarray(x)[..., self.index]

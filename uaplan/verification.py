@@ -1,7 +1,9 @@
-"""Independent check of a plan: a dense re-simulation that does not use the planner's RK4.
+"""Independent check of a plan: a dense re-simulation that does not use the planner's fixed steps.
 
-The continuous control u(t) = P(t) lambda is applied to the system (5) with scipy's adaptive
-DOP853 at tight tolerances; the terminal error and each bound's worst value are measured on that
+The continuous control u(t) = P(t) lambda is applied to the system (5) with the adaptive DOP853
+at tight tolerances: scipy's on the Python model, or the same algorithm in the compiled kernel
+(about 20 times faster; its dynamics are first spot-checked against the Python model, and scipy
+takes over where they disagree); the terminal error and each bound's worst value are measured on that
 trajectory, sampled densely (controls and torques bounds on the same samples, the torques by the
 feedback law (3)).  This report, not the penalty, tells whether a plan is real.
 """
@@ -12,6 +14,7 @@ from typing import NamedTuple
 
 import numpy as np
 from scipy.integrate import solve_ivp
+from scipy.integrate._ivp import dop853_coefficients
 
 from .constraints import Bound
 
@@ -94,35 +97,88 @@ def _sample(sol, t: np.ndarray) -> np.ndarray:
     return x
 
 
-def verify(problem, lam: np.ndarray) -> Verification:
+def verify(problem, lam: np.ndarray, method: str = "auto") -> Verification:
     """Re-simulate ``problem`` under parameters ``lam`` with DOP853 and measure it.
 
     Args:
         problem: The :class:`~uaplan.problem.Problem`.
         lam: Control parameters lambda (s,).
+        method: ``scipy`` (scipy's DOP853 on the Python model), ``compiled`` (the same algorithm
+            in the compiled kernel, its dynamics spot-checked against the Python model) or
+            ``auto``: compiled where the kernel is built, the problem's ``solver.kernel`` allows
+            it and the basis has a compiled form; else scipy.
     """
+    if method not in ("auto", "scipy", "compiled"):
+        raise ValueError(f"method must be auto, scipy or compiled, got {method!r}")
     system, basis, m = problem.system, problem.basis, problem.robot.m
     coefficients = np.asarray(lam, float).reshape(m, basis.n_functions)
-
-    def rhs(t, x):
-        return system.dynamics(x, coefficients @ basis.values(t))
-
     T = problem.horizon
     t = np.linspace(0.0, T, max(SAMPLES, int(SAMPLES * T)))
-    with np.errstate(all="ignore"):
-        sol = solve_ivp(rhs, (0.0, T), problem.start, method="DOP853", rtol=RTOL, atol=ATOL, dense_output=True)
-    if not sol.success or not np.all(np.isfinite(sol.y[:, -1])):
+    needs_torque = any(b.kind == "torque" for b in problem.bounds)
+    kernel = None if method == "scipy" else _compiled(problem)
+    if method == "compiled" and kernel is None:
+        raise ValueError("the compiled re-simulation is not available for this problem")
+    tau = None
+    if kernel is not None:
+        kind, params = basis.compiled_spec()
+        c = dop853_coefficients
+        with np.errstate(all="ignore"):
+            x, end, tau, _, failure = kernel.resimulate(
+                coefficients, kind, np.asarray(params, float), T, np.asarray(problem.start, float), RTOL, ATOL, t,
+                c.A, c.B, c.C, c.E3, c.E5, c.D, needs_torque)
+        message = failure or "compiled DOP853 (scipy's algorithm) reached the horizon"
+        if failure is None and not _spot_check(kernel, system, x, basis.values(t[SPOT_CHECKS]) @ coefficients.T):
+            kernel = None  # the compiled model disagrees with the Python one: trust scipy on the latter
+    if kernel is None:
+        def rhs(time_, state):
+            return system.dynamics(state, coefficients @ basis.values(time_))
+
+        with np.errstate(all="ignore"):
+            sol = solve_ivp(rhs, (0.0, T), problem.start, method="DOP853", rtol=RTOL, atol=ATOL, dense_output=True)
+        failure = None if sol.success and np.all(np.isfinite(sol.y[:, -1])) else sol.message
+        message = sol.message
+        if failure is None:
+            x, end = _sample(sol, t), sol.y[:, -1]
+    if failure is not None or not np.all(np.isfinite(end)):
         n = problem.robot.state_dim
         nan_bounds = tuple(
             BoundReport(b.label, b.lower, b.upper, np.nan, np.nan, np.inf, -np.inf) for b in problem.bounds
         )
-        return Verification(t, np.full((t.size, n), np.nan), np.inf, nan_bounds, False, sol.message)
-    x = _sample(sol, t)
-    x[-1] = sol.y[:, -1]
-    terminal_error = float(np.linalg.norm(problem.target.error(sol.y[:, -1])))
-    u = basis.values(t) @ coefficients.T
-    tau = None
-    if any(b.kind == "torque" for b in problem.bounds):
+        return Verification(t, np.full((t.size, n), np.nan), np.inf, nan_bounds, False, message)
+    x[-1] = end
+    terminal_error = float(np.linalg.norm(problem.target.error(end)))
+    u = None  # the controls on the samples, only where a bound needs them
+    if any(b.kind == "control" for b in problem.bounds) or (needs_torque and tau is None):
+        u = basis.values(t) @ coefficients.T
+    if needs_torque and tau is None:
         tau = np.array([system.torque(xk, uk) for xk, uk in zip(x, u)])
     bounds = tuple(report_bound(b, b.values(x, u, tau)) for b in problem.bounds)
-    return Verification(t, x, terminal_error, bounds, True, sol.message)
+    return Verification(t, x, terminal_error, bounds, True, message)
+
+
+#: Samples (indices into the sample grid) at which the compiled dynamics are checked against
+#: the Python model before the compiled re-simulation is trusted.
+SPOT_CHECKS = np.array([0, 2001, 7001, 12001, 17001, 20000])
+#: Relative agreement the spot check asks for.
+SPOT_TOLERANCE = 1e-9
+
+
+def _spot_check(kernel, system, x: np.ndarray, u: np.ndarray) -> bool:
+    for state, control in zip(x[SPOT_CHECKS], u):
+        compiled = np.asarray(kernel.derivative(state, control))
+        reference = system.dynamics(state, control)
+        if not np.all(np.abs(compiled - reference) <= SPOT_TOLERANCE * (1.0 + np.abs(reference))):
+            return False
+    return True
+
+
+def _compiled(problem):
+    """The compiled kernel for the problem's robot, where it and the basis allow."""
+    from .kernel import select
+
+    if problem.settings.kernel == "python" or problem.basis.compiled_spec() is None:
+        return None
+    try:
+        return select(problem.robot, problem.settings.kernel)
+    except Exception:  # not built: scipy
+        return None

@@ -42,6 +42,11 @@ class ControlBasis(abc.ABC):
         c[0] = 1.0
         return c
 
+    def compiled_spec(self) -> tuple[int, list[float]] | None:
+        """How the compiled kernel evaluates phi(t): (kind, parameters), or None where it cannot
+        (the re-simulation then runs on scipy)."""
+        return None
+
     def parameter_size(self, controls: int) -> int:
         """Length s of lambda for ``controls`` control channels."""
         return controls * self.n_functions

@@ -40,5 +40,8 @@ class LegendreBasis(ControlBasis):
             out[..., k + 1] = ((2 * k + 1) * s * out[..., k] - k * out[..., k - 1]) / (k + 1)
         return out
 
+    def compiled_spec(self) -> tuple[int, list[float]]:
+        return 1, []
+
     def __repr__(self) -> str:
         return f"LegendreBasis(degree={self.degree}, horizon={self.horizon})"
