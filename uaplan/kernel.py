@@ -8,6 +8,8 @@ when it was built.
 
 from __future__ import annotations
 
+import weakref
+
 import numpy as np
 
 from .errors import UaplanError
@@ -63,13 +65,20 @@ def compiled_kernel(robot):
     )
 
 
+#: One compiled kernel per robot, shared by its end-point maps and re-simulations (its buffers
+#: are scratch space: each call is self-contained).
+_BUILT: "weakref.WeakKeyDictionary" = weakref.WeakKeyDictionary()
+
+
 def select(robot, kernel: str):
     """The compiled kernel object for ``kernel`` = auto/compiled, or None for the Python one."""
     if kernel not in KERNELS:
         raise UaplanError(f"kernel must be one of {', '.join(KERNELS)}, got {kernel!r}")
     if kernel == "python":
         return None
-    compiled = compiled_kernel(robot)
+    if robot not in _BUILT:
+        _BUILT[robot] = compiled_kernel(robot)
+    compiled = _BUILT[robot]
     if compiled is None and kernel == "compiled":
         raise UaplanError("the compiled kernel is not available (not built, or the model has armature)")
     return compiled

@@ -237,7 +237,9 @@ class ImbalancedJacobianPlanner:
                 z = lifted.initial_point(lam, evaluation.trajectory)
                 status, z, _ = self._iterate(lifted, z, lifted(z, jacobian=True), history, settings.max_iterations)
                 lam = z[: problem.parameter_size]
-                evaluation = self.end_point_map(lam, jacobian=True)
+                evaluation = self.end_point_map(lam)  # the sensitivities only if a step is needed
+                if not (evaluation.finite and np.linalg.norm(self.error(evaluation)) <= settings.tolerance):
+                    evaluation = self.end_point_map(lam, jacobian=True)
             if status is Status.CONVERGED and evaluation.finite:
                 budget = settings.max_iterations - (len(history) - 1 if history else 0)
                 status, lam, evaluation = self._iterate(self.end_point_map, lam, evaluation, history, budget)
