@@ -88,3 +88,22 @@ def test_segments_must_be_a_positive_integer():
 
     with pytest.raises(TaskError, match="solver.segments"):
         SolverSettings(segments=0)
+
+
+def test_nodes_whose_motion_is_not_finite_hand_over_to_single_shooting():
+    from uaplan.planner import ImbalancedJacobianPlanner
+
+    problem = load_task(os.path.join(EXAMPLES, "rr_friction.yaml")).problem.with_settings(integrator="rk8", steps=40)
+    single = plan(problem)
+    planner = ImbalancedJacobianPlanner(problem.with_settings(segments=3))
+    nodes = planner.shooting_map.initial_point
+
+    def unbounded(lam, trajectory):
+        z = nodes(lam, trajectory)
+        z[len(lam):] = np.inf  # the segments start nowhere
+        return z
+
+    planner.shooting_map.initial_point = unbounded
+    result = planner.solve()
+    assert result.success and result.iterations == single.iterations
+    np.testing.assert_allclose(result.lam, single.lam, atol=1e-12)

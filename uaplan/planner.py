@@ -232,10 +232,11 @@ class ImbalancedJacobianPlanner:
         else:
             check_gram_rank(problem, evaluation.jacobian, evaluation.final_state)
             status = Status.CONVERGED
-            if self.shooting_map is not None:
-                lifted = self.shooting_map
-                z = lifted.initial_point(lam, evaluation.trajectory)
-                status, z, _ = self._iterate(lifted, z, lifted(z, jacobian=True), history, settings.max_iterations)
+            lifted = self.shooting_map
+            z = None if lifted is None else lifted.initial_point(lam, evaluation.trajectory)
+            first = None if lifted is None else lifted(z, jacobian=True)
+            if first is not None and first.finite:  # else single shooting from lambda0 alone
+                status, z, _ = self._iterate(lifted, z, first, history, settings.max_iterations)
                 lam = z[: problem.parameter_size]
                 evaluation = self.end_point_map(lam)  # the sensitivities only if a step is needed
                 if not (evaluation.finite and np.linalg.norm(self.error(evaluation)) <= settings.tolerance):
