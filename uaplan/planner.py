@@ -31,8 +31,9 @@ binds.  The changes, and why each is there:
   integral of x^T x stay fixed, whatever rho is): it is left out.  Where it is used, the
   regularization enters relative to the target (rho P*), light enough not to steer the step
   (rho = 1 of the paper stalls on binding bounds) while keeping the row non-zero.
-* **Forward trials.**  While trial steps tend to fail, they are integrated without the
-  sensitivities (a third of the cost) and the Jacobian is integrated once, at the step taken.
+* **Forward trials.**  While trial steps tend to fail, or when quadratic convergence predicts
+  the last step, trials are integrated without the sensitivities (a third of the cost) and the
+  Jacobian once, at the step taken, if it is still needed.
 * **Pseudo-inverse by SVD.**  J^# e is the minimum-norm least-squares solution, singular values
   below ``RCOND`` of the largest discarded, so a nearly singular J J^T gives no blow-up.
 
@@ -117,6 +118,7 @@ class ImbalancedJacobianPlanner:
         self._has_bounds = bool(problem.penalty)
         self._target = self.settings.penalty_target * self.settings.tolerance
         self._first_trial_taken = True
+        self._previous_norm = math.inf
 
     # ----------------------------------------------------------------------------------------
     def error(self, evaluation: ShootingEvaluation) -> np.ndarray:
@@ -161,7 +163,8 @@ class ImbalancedJacobianPlanner:
         """
         fallback = None
         trial, trials = alpha, 0
-        with_jacobian = self._first_trial_taken
+        # a step expected to end the iteration needs no sensitivities either
+        with_jacobian = self._first_trial_taken and not self._last_step_expected(current)
         found = None
         while trial >= MIN_STEP:
             trials += 1
@@ -182,11 +185,17 @@ class ImbalancedJacobianPlanner:
         if found is None:
             return None
         step, candidate, e, norm, downhill = found
-        if candidate.jacobian is None:
+        if candidate.jacobian is None and norm > self.settings.tolerance:
             candidate = shooting(z + step * d, jacobian=True)
             if not candidate.finite:  # the sensitivities overflowed where the motion did not
                 return None
         return step, candidate, e, norm, downhill, trials
+
+    def _last_step_expected(self, current: float) -> bool:
+        """Whether quadratic convergence, extrapolated from the last two norms, puts the next one
+        below the tolerance (then trials are forward passes: no Jacobian is needed after them)."""
+        previous = self._previous_norm
+        return current < previous and current * current / previous < 0.1 * self.settings.tolerance
 
     def _iterate(self, shooting, z, evaluation, history, budget):
         """The iteration (19) on ``shooting`` from z: (status, z, evaluation) after at most
@@ -199,6 +208,7 @@ class ImbalancedJacobianPlanner:
             self._report(0, norm, evaluation, 0.0, 1)
         alpha, best = settings.gamma, norm
         self._first_trial_taken = True
+        self._previous_norm = math.inf
         for _ in range(budget):
             if norm <= settings.tolerance:
                 return Status.CONVERGED, z, evaluation
@@ -206,6 +216,7 @@ class ImbalancedJacobianPlanner:
             found = self._search(shooting, z, d, alpha, norm, best)
             if found is None:
                 return Status.STALLED, z, evaluation
+            self._previous_norm = norm
             alpha, evaluation, e, norm, downhill, trials = found
             z = z + alpha * d
             history.append((norm, alpha))
