@@ -317,7 +317,8 @@ class Kernel {
     Matrix X(K, n_), TAU(torque ? K : 0, m_);
     X.setConstant(std::numeric_limits<double>::quiet_NaN());
     std::vector<Vector> k(extended + 1, Vector(n_));
-    Vector y = x0, f(n_), y_new(n_), f_new(n_), scale(n_), dy(n_), err5(n_), err3(n_), ys(n_), dummy(n_);
+    Vector y = x0, f(n_), y_new(n_), f_new(n_), scale(n_), dy(n_), err5(n_), err3(n_), ys(n_), dummy(n_), out(n_);
+    Vector delta(n_);
     rhs(0.0, y, f);
     // initial step (Hairer, Norsett & Wanner II.4; scipy's select_initial_step, order 7)
     scale = (atol + y.array().abs() * rtol).matrix();
@@ -387,7 +388,7 @@ class Kernel {
           ys = y + h * dy;
           rhs(t + Cn[st] * h, ys, k[st]);
         }
-        const Vector delta = y_new - y;
+        delta = y_new - y;
         F.row(0) = delta.transpose();
         F.row(1) = (h * k[0] - delta).transpose();
         F.row(2) = (2 * delta - h * (f_new + k[0])).transpose();
@@ -398,7 +399,7 @@ class Kernel {
         }
         while (next < K && samples[next] <= t_new) {
           const double xi = (samples[next] - t) / h;
-          Vector out = Vector::Zero(n_);
+          out.setZero();
           for (Index i = 0; i < 7; ++i) {  // reversed(F), times x and (1 - x) alternately
             out += F.row(6 - i).transpose();
             out *= (i % 2 == 0) ? xi : (1 - xi);
