@@ -10,7 +10,7 @@ defects first, then the end point, whose goal rows and penalty row the planner a
 Each defect depends only on lambda and its segment's start, so J is block-sparse and exact from
 the segments' sensitivities d x_i / d(s_(i-1), lambda).  Started on the straight line from the
 start to the goal state, the nodes let the iteration move the middle of the motion directly
-instead of through the whole horizon: on the paper's PR-bar swing-up, 8 iterations instead of 59.
+instead of through the whole horizon: on the paper's PR-bar swing-up, 7 iterations instead of 59.
 At a solution the defects vanish and lambda alone is a plan; S = 1 is the paper's single shooting.
 """
 
