@@ -266,7 +266,8 @@ def _goal(robot: Robot, spec: Any) -> np.ndarray | FrameGoal:
     elif isinstance(rest, list) and all(isinstance(r, str) for r in rest):
         for i, name in enumerate(rest):
             if name not in robot.joint_names:
-                raise TaskError(f"goal.rest[{i}]", name, f"joint not in the URDF (joints: {', '.join(robot.joint_names)})")
+                raise TaskError(f"goal.rest[{i}]", name,
+                                f"joint not in the URDF (joints: {', '.join(robot.joint_names)})")
     else:
         raise TaskError("goal.rest", rest, "must be none, passive, all or a list of joint names")
     return FrameGoal(robot, frame, position, point, axes, rest)
@@ -300,7 +301,8 @@ def _bounds(robot: Robot, spec: Any) -> list[Bound]:
         if not isinstance(from_urdf, bool):
             raise TaskError(f"{key}.urdf_limit", from_urdf, "must be true or false")
         if from_urdf and ("lower" in item or "upper" in item):
-            raise TaskError(f"{key}.urdf_limit", from_urdf, "takes the limits from the URDF: give it or lower/upper, not both")
+            raise TaskError(f"{key}.urdf_limit", from_urdf,
+                            "takes the limits from the URDF: give it or lower/upper, not both")
         if not from_urdf and "lower" not in item and "upper" not in item:
             raise TaskError(key, dict(item), "needs 'lower', 'upper' or both (or urdf_limit: true)")
         for j in joints:

@@ -2,10 +2,10 @@
 
 The continuous control u(t) = P(t) lambda is applied to the system (5) with the adaptive DOP853
 at tight tolerances: scipy's on the Python model, or the same algorithm in the compiled kernel
-(about 20 times faster; its dynamics are first spot-checked against the Python model, and scipy
-takes over where they disagree); the terminal error and each bound's worst value are measured on that
-trajectory, sampled densely (controls and torques bounds on the same samples, the torques by the
-feedback law (3)).  This report, not the penalty, tells whether a plan is real.
+(about ten times faster; its dynamics are first spot-checked against the Python model, and scipy
+takes over where they disagree).  The terminal error and each bound's worst value are measured on
+that trajectory, sampled densely (control and torque bounds on the same samples, the torques by
+the feedback law (3)).  This report, not the penalty, tells whether a plan is real.
 """
 
 from __future__ import annotations
