@@ -38,6 +38,8 @@ class ControlSystem:
         self._acc = np.zeros(robot.nv)
         self._ab = np.ix_(robot.idx_b, robot.idx_a)
         self._bb = np.ix_(robot.idx_b, robot.idx_b)
+        self._ab_t = np.ix_(robot.idx_a, robot.idx_b)
+        self._aa = np.ix_(robot.idx_a, robot.idx_a)
         self._single_passive = int(robot.idx_b[0]) if robot.n_passive == 1 else None
         # A and B are filled in place: the constant rows (dq_a, dq_b -> positions) once here.
         n = self.state_dim
@@ -51,7 +53,7 @@ class ControlSystem:
 
     # ----------------------------------------------------------------------------------------
     def _passive_acceleration(self, q: np.ndarray, v: np.ndarray, u: np.ndarray):
-        """ddq_b from (4), with M_bb^{-1} and M itself."""
+        """ddq_b from (4), with M_bb^{-1}, M itself and h_a = (M[:, a] u + N)_a."""
         r = self.robot
         acc = self._acc
         acc[r.idx_a] = u
@@ -59,12 +61,19 @@ class ControlSystem:
         M = pin.crba(self._model, self._data, q)
         h = pin.rnea(self._model, self._data, q, v, acc)  # M[:, a] u + N
         rhs = h[r.idx_b] + r.damping_b * v[r.idx_b]
+        h_a = h[r.idx_a]  # a copy: data.tau is overwritten by the next Pinocchio call
         # M_bb is small (one row per passive joint): an explicit inverse is cheapest here.
         if self._single_passive is not None:
             M_bb_inv = np.full((1, 1), 1.0 / M[self._single_passive, self._single_passive])
-            return -M_bb_inv[0, 0] * rhs, M_bb_inv, M
+            return -M_bb_inv[0, 0] * rhs, M_bb_inv, M, h_a
         M_bb_inv = np.linalg.inv(M[self._bb])
-        return -M_bb_inv @ rhs, M_bb_inv, M
+        return -M_bb_inv @ rhs, M_bb_inv, M, h_a
+
+    def _torque(self, M: np.ndarray, h_a: np.ndarray, ddq_b: np.ndarray, v: np.ndarray) -> np.ndarray:
+        """tau_a = rnea_a(q, v, (u, ddq_b)) + eps_a dq_a = h_a + M_ab ddq_b + eps_a dq_a (rnea is
+        affine in the accelerations)."""
+        r = self.robot
+        return h_a + M[self._ab_t] @ ddq_b + r.damping_a * v[r.idx_a]
 
     def _state_derivative(self, x: np.ndarray, u: np.ndarray, ddq_b: np.ndarray) -> np.ndarray:
         r = self.robot
@@ -79,8 +88,16 @@ class ControlSystem:
         """x' = f(x) + G(x) u (5)."""
         r = self.robot
         theta, v = r.split(x)
-        ddq_b, _, _ = self._passive_acceleration(r.configuration(theta), v, np.asarray(u, float))
+        ddq_b, _, _, _ = self._passive_acceleration(r.configuration(theta), v, np.asarray(u, float))
         return self._state_derivative(x, u, ddq_b)
+
+    def dynamics_and_torque(self, x: np.ndarray, u: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """x' (5) and the actuator torques tau (3), from one pass of CRBA and RNEA."""
+        r = self.robot
+        theta, v = r.split(x)
+        u = np.asarray(u, float)
+        ddq_b, _, M, h_a = self._passive_acceleration(r.configuration(theta), v, u)
+        return self._state_derivative(x, u, ddq_b), self._torque(M, h_a, ddq_b, v)
 
     def drift(self, x: np.ndarray) -> np.ndarray:
         """f(x) of (5)."""
@@ -102,10 +119,18 @@ class ControlSystem:
         Returns:
             ``(dx, A, B)``; A and B are buffers reused by the next call.
         """
+        return self._linearization(x, u, torque=False)[:3]
+
+    def dynamics_jacobians_and_torque(self, x: np.ndarray, u: np.ndarray):
+        """``(dx, A, B, tau, dtau_dx, dtau_du)``: :meth:`dynamics_and_jacobians` and
+        :meth:`torque_and_jacobians` from one pass of the Pinocchio algorithms."""
+        return self._linearization(x, u, torque=True)
+
+    def _linearization(self, x: np.ndarray, u: np.ndarray, torque: bool):
         r = self.robot
         theta, v = r.split(x)
         q = r.configuration(theta)
-        ddq_b, M_bb_inv, M = self._passive_acceleration(q, v, u)
+        ddq_b, M_bb_inv, M, h_a = self._passive_acceleration(q, v, u)
         acc = self._acc
         acc[r.idx_b] = ddq_b
         dtau_dq, dtau_dv, _ = pin.computeRNEADerivatives(self._model, self._data, q, v, acc)
@@ -120,7 +145,18 @@ class ControlSystem:
         A[r.x_vb, r.pos_in_x] = sol[:, :nv]
         A[r.x_vb, r.vel_in_x] = sol[:, nv:2 * nv]
         B[r.x_vb] = sol[:, 2 * nv:]
-        return self._state_derivative(x, u, ddq_b), A, B
+        dx = self._state_derivative(x, u, ddq_b)
+        if not torque:
+            return dx, A, B
+        # d tau = drnea_a/d(q, v) + M_ab d ddq_b + M_aa du, with d ddq_b the rows of A and B
+        M_ab = M[self._ab_t]
+        dtau_dx = np.zeros((r.m, self.state_dim))
+        dtau_dx[:, r.pos_in_x] = dtau_dq[r.idx_a]
+        dtau_dx[:, r.vel_in_x] = dtau_dv[r.idx_a]
+        dtau_dx[:, r.x_va] += np.diag(r.damping_a)
+        dtau_dx += M_ab @ A[r.x_vb]
+        dtau_du = M[self._aa] + M_ab @ B[r.x_vb]
+        return dx, A, B, self._torque(M, h_a, ddq_b, v), dtau_dx, dtau_du
 
     def torque(self, x: np.ndarray, u: np.ndarray) -> np.ndarray:
         """Actuator torques tau of the feedback law (3) that realise u at state x.
@@ -128,34 +164,8 @@ class ControlSystem:
         Active-joint friction F_a = -eps_a dq_a is compensated here, so it changes the torque and
         not the planned motion.
         """
-        r = self.robot
-        theta, v = r.split(x)
-        q = r.configuration(theta)
-        u = np.asarray(u, float)
-        ddq_b, _, _ = self._passive_acceleration(q, v, u)  # also sets the active accelerations
-        acc = self._acc
-        acc[r.idx_b] = ddq_b
-        tau = pin.rnea(self._model, self._data, q, v, acc)
-        return tau[r.idx_a] + r.damping_a * v[r.idx_a]
+        return self.dynamics_and_torque(x, u)[1]
 
     def torque_and_jacobians(self, x: np.ndarray, u: np.ndarray):
-        """tau of (3) with d tau/dx (m, 2n) and d tau/du (m, m), for torque bounds.
-
-        tau = rnea_a(q, v, (u, ddq_b)) + eps_a dq_a with ddq_b(x, u) of (4), so
-        d tau = drnea_a/d(q, v) + M_ab d ddq_b + M_aa du, with d ddq_b the rows of A and B.
-        """
-        r = self.robot
-        dx, A, B = self.dynamics_and_jacobians(x, u)  # leaves acc = (u, ddq_b)
-        theta, v = r.split(x)
-        q = r.configuration(theta)
-        dtau_dq, dtau_dv, M = pin.computeRNEADerivatives(self._model, self._data, q, v, self._acc)
-        tau = pin.rnea(self._model, self._data, q, v, self._acc)[r.idx_a] + r.damping_a * v[r.idx_a]
-        M = np.triu(M) + np.triu(M, 1).T
-        M_ab = M[np.ix_(r.idx_a, r.idx_b)]
-        dtau_dx = np.zeros((r.m, self.state_dim))
-        dtau_dx[:, r.pos_in_x] = dtau_dq[r.idx_a]
-        dtau_dx[:, r.vel_in_x] = dtau_dv[r.idx_a]
-        dtau_dx[:, r.x_va] += np.diag(r.damping_a)
-        dtau_dx += M_ab @ A[r.x_vb]
-        dtau_du = M[np.ix_(r.idx_a, r.idx_a)] + M_ab @ B[r.x_vb]
-        return tau, dtau_dx, dtau_du
+        """tau of (3) with d tau/dx (m, 2n) and d tau/du (m, m), for torque bounds."""
+        return self.dynamics_jacobians_and_torque(x, u)[3:]

@@ -174,8 +174,6 @@ class EndPointMap:
         m, nf = self.m, self.basis.n_functions
         system, penalty = self.system, self.penalty
 
-        def torque(x, u):  # (tau, dtau/dx, dtau/du) where torque bounds need them
-            return system.torque_and_jacobians(x, u) if penalty.needs_torque else (None, None, None)
 
         # (stage, weight, [(j, h a_ij)]) with the step size folded in once
         scheme = [(i, w, [(j, h * a) for j, a in c]) for i, (w, c) in enumerate(zip(self._weights, self._couplings))]
@@ -201,7 +199,11 @@ class EndPointMap:
                         for j, ha in coupling:
                             xs = xs + ha * ks[j]
                             Ss = Ss + ha * dks[j]
-                        ki, A, B = system.dynamics_and_jacobians(xs, Uk[i])
+                        torque = (None, None, None)
+                        if w and penalty.needs_torque:  # the torques' Jacobians in the same pass
+                            ki, A, B, *torque = system.dynamics_jacobians_and_torque(xs, Uk[i])
+                        else:
+                            ki, A, B = system.dynamics_and_jacobians(xs, Uk[i])
                         # B P(t): column block c of P(t) is e_c phi(t)^T.
                         dki = A @ Ss
                         dki[:, lead:] += (B[:, :, None] * phik[i][None, None, :]).reshape(n, m * nf)
@@ -210,7 +212,7 @@ class EndPointMap:
                             dS_sum += w * dki
                             dreg += (2.0 * w) * (xs @ Ss)
                             if penalty:
-                                pv, gx, gu = penalty.value_and_gradient(xs, Uk[i], *torque(xs, Uk[i]))
+                                pv, gx, gu = penalty.value_and_gradient(xs, Uk[i], *torque)
                                 pen += w * pv
                                 # du/dlambda = P(t): control c's block is phi(t)^T
                                 dpen += w * (gx @ Ss)
@@ -218,9 +220,12 @@ class EndPointMap:
                     else:
                         for j, ha in coupling:
                             xs = xs + ha * ks[j]
-                        ki = system.dynamics(xs, Uk[i])
+                        tau = None
+                        if w and penalty.needs_torque:
+                            ki, tau = system.dynamics_and_torque(xs, Uk[i])
+                        else:
+                            ki = system.dynamics(xs, Uk[i])
                         if w and penalty:
-                            tau = system.torque(xs, Uk[i]) if penalty.needs_torque else None
                             pen += w * penalty.value(xs, Uk[i], tau)
                     ks.append(ki)
                     if w:
