@@ -102,6 +102,9 @@ class Penalty:
         self.index = np.array([b.index for b in self.bounds], dtype=int)
         self.lower = np.array([b.lower for b in self.bounds], dtype=float)
         self.upper = np.array([b.upper for b in self.bounds], dtype=float)
+        # (kind, rows of z, components of x / u / tau) for each kind bounded, found once
+        self._groups = [(kind, np.flatnonzero(self.kind == kind), self.index[self.kind == kind])
+                        for kind in range(len(KINDS)) if np.any(self.kind == kind)]
         #: Whether the torques tau(x, u) of (3) are needed.
         self.needs_torque = bool(np.any(self.kind == 2))
         # Maps per-bound derivatives to gradients over x and u (two bounds may share a component).
@@ -116,10 +119,8 @@ class Penalty:
 
     def _quantities(self, x, u, tau) -> np.ndarray:
         z = np.empty(len(self.bounds))
-        for kind, source in enumerate((x, u, tau)):
-            chosen = self.kind == kind
-            if np.any(chosen):
-                z[chosen] = np.asarray(source)[self.index[chosen]]
+        for kind, rows, index in self._groups:
+            z[rows] = np.asarray((x, u, tau)[kind])[index]
         return z
 
     def value(self, x: np.ndarray, u: np.ndarray | None = None, tau: np.ndarray | None = None) -> float:

@@ -191,11 +191,13 @@ class Problem:
         """Length s of lambda."""
         return self.basis.parameter_size(self.robot.m)
 
-    def end_point_map(self, steps: int | None = None) -> EndPointMap:
-        """The end-point map (7) of the regularized system (11) on ``steps`` steps."""
+    def end_point_map(self, steps: int | None = None, t_start: float = 0.0,
+                      t_stop: float | None = None) -> EndPointMap:
+        """The end-point map (7) of the regularized system (11) on ``steps`` steps, over
+        [t_start, t_stop] (default the horizon: a multiple-shooting segment otherwise)."""
         return EndPointMap(
             self.system, self.basis, self.start, steps or self.settings.steps, self.penalty,
-            INTEGRATORS[self.settings.integrator], self.settings.kernel,
+            INTEGRATORS[self.settings.integrator], self.settings.kernel, t_start, t_stop,
         )
 
     def with_settings(self, **changes) -> "Problem":

@@ -21,9 +21,8 @@ from typing import NamedTuple
 
 import numpy as np
 
-from .end_point_map import EndPointMap, Trajectory
+from .end_point_map import Trajectory
 from .goals import StateGoal
-from .integrators import INTEGRATORS
 
 
 class ShootingEvaluation(NamedTuple):
@@ -78,11 +77,7 @@ class ShootingMap:
         settings = problem.settings
         self.edges = np.linspace(0.0, problem.horizon, self.segments + 1)
         steps = max(1, math.ceil(settings.steps / self.segments))
-        self.maps = [
-            EndPointMap(problem.system, problem.basis, problem.start, steps, problem.penalty,
-                        INTEGRATORS[settings.integrator], settings.kernel, a, b)
-            for a, b in zip(self.edges[:-1], self.edges[1:])
-        ]
+        self.maps = [problem.end_point_map(steps, a, b) for a, b in zip(self.edges[:-1], self.edges[1:])]
         self.n = problem.robot.state_dim
         self.parameter_size = problem.parameter_size
         self.size = self.parameter_size + self.n * (self.segments - 1)
