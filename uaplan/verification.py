@@ -174,11 +174,8 @@ def _spot_check(kernel, system, x: np.ndarray, u: np.ndarray) -> bool:
 
 def _compiled(problem):
     """The compiled kernel for the problem's robot, where it and the basis allow."""
-    from .kernel import select
+    from .kernel import compiled_available, select
 
-    if problem.settings.kernel == "python" or problem.basis.compiled_spec() is None:
+    if problem.settings.kernel == "python" or problem.basis.compiled_spec() is None or not compiled_available():
         return None
-    try:
-        return select(problem.robot, problem.settings.kernel)
-    except Exception:  # not built: scipy
-        return None
+    return select(problem.robot, "auto")  # None where the model has terms the kernel lacks
