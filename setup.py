@@ -62,7 +62,7 @@ setup(
             "uaplan._kernel",
             ["uaplan/_kernel.cpp"],
             define_macros=DEFINES,
-            extra_compile_args=["-std=c++17", "-O2", "-fvisibility=hidden"],
+            extra_compile_args=["-std=c++17", "-O3", "-DNDEBUG", "-fvisibility=hidden"],
             language="c++",
         )
     ],

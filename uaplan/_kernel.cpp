@@ -233,7 +233,12 @@ class Kernel {
         dynamics(xs, u, ks[i], jacobian, torque && w != 0.0);
         if (jacobian) {
           Matrix& dk = dks[i];
-          dk.noalias() = A_ * Ss;
+          // A = d(x')/dx: the rows of q_a', q_a'', q_b' select velocities (or vanish); only the
+          // nb rows of the passive accelerations are a product
+          dk.topRows(m_) = Ss.middleRows(m_, m_);
+          dk.middleRows(m_, m_).setZero();
+          dk.middleRows(2 * m_, nb_) = Ss.bottomRows(nb_);
+          dk.bottomRows(nb_).noalias() = A_.bottomRows(nb_) * Ss;
           for (Index c = 0; c < m_; ++c)
             dk.middleCols(lead + c * nf, nf).noalias() += B_.col(c) * phi.row(row);
           if (w != 0.0) {
@@ -398,14 +403,13 @@ class Kernel {
           F.row(3 + r) = (h * dy).transpose();
         }
         while (next < K && samples[next] <= t_new) {
-          const double xi = (samples[next] - t) / h;
-          out.setZero();
-          for (Index i = 0; i < 7; ++i) {  // reversed(F), times x and (1 - x) alternately
-            out += F.row(6 - i).transpose();
-            out *= (i % 2 == 0) ? xi : (1 - xi);
+          const double xi = (samples[next] - t) / h, factors[2] = {xi, 1 - xi};
+          for (Index c = 0; c < n_; ++c) {  // reversed(F), times x and (1 - x) alternately
+            double value = 0.0;
+            for (Index i = 0; i < 7; ++i) value = (value + F(6 - i, c)) * factors[i % 2];
+            X(next, c) = value + y[c];
           }
-          out += y;
-          X.row(next) = out.transpose();
+          if (torque) out = X.row(next).transpose();
           if (torque) {
             basis_values(basis_kind, basis_params, T, samples[next], phi);
             u.noalias() = C * phi;
