@@ -6,6 +6,7 @@ import enum
 import os
 import zipfile
 from dataclasses import dataclass, field
+from functools import cached_property
 from typing import NamedTuple
 
 import numpy as np
@@ -48,7 +49,8 @@ class PlanResult:
         t: Time grid (K,) [s].
         x: States on the grid (K, 2n), order (q_a, dq_a, q_b, dq_b).
         u: Controls (active joint accelerations) on the grid (K, m).
-        tau: Actuator torques of the feedback law (3) on the grid (K, m).
+        tau: Actuator torques of the feedback law (3) on the grid (K, m), computed when first
+            asked for (a dynamics call per grid point, not part of the solve).
         error_norms: ||e|| per iteration, the first for lambda0.
         step_sizes: Step factor taken per iteration (0 for lambda0).
         penalty: Integrated bound penalty x_pen(T) of the planner's trajectory.
@@ -69,7 +71,6 @@ class PlanResult:
     t: np.ndarray
     x: np.ndarray
     u: np.ndarray
-    tau: np.ndarray
     error_norms: np.ndarray
     step_sizes: np.ndarray
     penalty: float
@@ -80,6 +81,17 @@ class PlanResult:
     goal_labels: tuple[str, ...] = ()
     goal_error: np.ndarray = field(default_factory=lambda: np.zeros(0))
     goal_path: np.ndarray = field(default_factory=lambda: np.zeros((0, 3)))
+    #: The control system the torques are computed with.
+    system: object = field(default=None, repr=False, compare=False)
+
+    @cached_property
+    def tau(self) -> np.ndarray:
+        if self.system is None or not np.all(np.isfinite(self.x)):
+            tau = np.full_like(self.u, np.nan)
+        else:
+            tau = np.array([self.system.torque(x, u) for x, u in zip(self.x, self.u)]).reshape(self.u.shape)
+        tau.setflags(write=False)
+        return tau
 
     @property
     def success(self) -> bool:
@@ -100,9 +112,7 @@ class PlanResult:
             and verification.terminal_error <= problem.settings.tolerance
         ):
             status = Status.UNVERIFIED
-        tau = np.array([problem.system.torque(x, u) for x, u in zip(trajectory.x, trajectory.u)]) \
-            if trajectory.finite else np.full_like(trajectory.u, np.nan)
-        arrays = dict(lam=np.array(lam), t=trajectory.t, x=trajectory.x, u=trajectory.u, tau=tau,
+        arrays = dict(lam=np.array(lam), t=trajectory.t, x=trajectory.x, u=trajectory.u,
                       error_norms=np.asarray(error_norms), step_sizes=np.asarray(step_sizes))
         for a in arrays.values():
             a.setflags(write=False)
@@ -116,7 +126,7 @@ class PlanResult:
         return cls(status=status, message=MESSAGES[status], penalty=float(trajectory.penalty),
                    elapsed=float(elapsed), verification=verification,
                    state_labels=tuple(problem.robot.state_labels), goal_labels=tuple(problem.target.labels),
-                   goal_error=goal_error, goal_path=goal_path, **arrays)
+                   goal_error=goal_error, goal_path=goal_path, system=problem.system, **arrays)
 
     def summary(self) -> str:
         """A few lines for a terminal: status, iterations, errors, bounds, time."""
