@@ -51,9 +51,10 @@ def decoupled_problem():
     return Problem(robot, [0, 0, 0.3, 0], [0.2, 0, 0.0, 0], FourierBasis(3, 1.0))
 
 
-def test_a_passive_joint_the_coupling_cannot_move_is_refused_by_name():
+@pytest.mark.parametrize("segments", [1, 3])
+def test_a_passive_joint_the_coupling_cannot_move_is_refused_by_name(segments):
     with pytest.raises(ModelError, match=r"rank 2 of 4.*roll\.position.*roll\.velocity.*\(roll\)"):
-        plan(decoupled_problem())
+        plan(decoupled_problem().with_settings(segments=segments))
 
 
 def test_the_refusal_reaches_the_command_line(tmp_path, capsys):

@@ -56,6 +56,40 @@ def test_consistent_nodes_reproduce_single_shooting(rng):
     assert lifted.penalty == pytest.approx(single.penalty, rel=1e-10)
 
 
+def test_condensed_jacobian_on_the_motion_is_the_single_shooting_jacobian(rng):
+    problem = lifted_problem("auto")
+    shooting = ShootingMap(problem, 3)
+    lam = rng.normal(scale=0.5, size=7)
+    single = ShootingMap(problem, 1)(lam, jacobian=True)
+    z = shooting.initial_point(lam, None)
+    z[7:] = single.trajectory.x[[30, 60]].ravel()  # the nodes on lambda's own motion
+    condensed = shooting.condensed_jacobian(shooting(z, jacobian=True))
+    np.testing.assert_allclose(condensed, single.jacobian, rtol=0, atol=1e-10 * np.abs(single.jacobian).max())
+
+
+def test_condensed_jacobian_holds_the_defects(rng):
+    # off the motion: the derivative of x(T) when each node moves so that its defect stays put,
+    # s_i = x_i(t_i; s_(i-1), lambda) - d_i, node after node
+    problem = lifted_problem("auto")
+    shooting = ShootingMap(problem, 3)
+    lam = rng.normal(scale=0.5, size=7)
+    z = shooting.initial_point(lam, None)
+    z[7:] += rng.normal(scale=0.05, size=8)
+    base = shooting(z, jacobian=True)
+    held = base.defects.reshape(2, 4)
+
+    def end_point(parameters):
+        x = np.asarray(problem.start, float)
+        for i, segment in enumerate(shooting.maps):
+            x = segment(parameters, x0=x).final_state
+            if i < 2:
+                x = x - held[i]
+        return x
+
+    np.testing.assert_allclose(shooting.condensed_jacobian(base), finite_difference(end_point, lam, h=1e-6),
+                               rtol=0, atol=1e-6 * np.abs(base.jacobian).max())
+
+
 def test_straight_line_nodes_for_a_state_goal():
     problem = lifted_problem("auto")
     shooting = ShootingMap(problem, 4)

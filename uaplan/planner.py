@@ -236,27 +236,30 @@ class ImbalancedJacobianPlanner:
         settings, problem = self.settings, self.problem
         started = time.perf_counter()
         lam = np.array(problem.initial, dtype=float)
-        evaluation = self.end_point_map(lam, jacobian=True)
         history: list[tuple[float, float]] = []
-        if not evaluation.finite:
-            status = Status.DIVERGED
-        else:
-            check_gram_rank(problem, evaluation.jacobian, evaluation.final_state)
+        lifted, first = self.shooting_map, None
+        if lifted is not None:
+            # nodes on the straight line to a goal state, else on lambda0's motion (a forward pass)
+            motion = None if isinstance(problem.target, StateGoal) else self.end_point_map(lam).trajectory
+            z = lifted.initial_point(lam, motion)
+            first = lifted(z, jacobian=True)
+        if first is not None and first.finite:
+            check_gram_rank(problem, lifted.condensed_jacobian(first), first.final_state)
+            status, z, _ = self._iterate(lifted, z, first, history, settings.max_iterations)
+            lam = z[: problem.parameter_size]
+            evaluation = self.end_point_map(lam)  # the sensitivities only if a step is needed
+            if not (evaluation.finite and np.linalg.norm(self.error(evaluation)) <= settings.tolerance):
+                evaluation = self.end_point_map(lam, jacobian=True)
+        else:  # single shooting (the paper's), or from lambda0 alone where the lifted map failed
+            evaluation = self.end_point_map(lam, jacobian=True)
             status = Status.CONVERGED
-            lifted = self.shooting_map
-            z = None if lifted is None else lifted.initial_point(lam, evaluation.trajectory)
-            first = None if lifted is None else lifted(z, jacobian=True)
-            if first is not None and first.finite:  # else single shooting from lambda0 alone
-                status, z, _ = self._iterate(lifted, z, first, history, settings.max_iterations)
-                lam = z[: problem.parameter_size]
-                evaluation = self.end_point_map(lam)  # the sensitivities only if a step is needed
-                if not (evaluation.finite and np.linalg.norm(self.error(evaluation)) <= settings.tolerance):
-                    evaluation = self.end_point_map(lam, jacobian=True)
-            if status is Status.CONVERGED and evaluation.finite:
-                budget = settings.max_iterations - (len(history) - 1 if history else 0)
-                status, lam, evaluation = self._iterate(self.end_point_map, lam, evaluation, history, budget)
-            elif not evaluation.finite:
-                status = Status.DIVERGED
+            if evaluation.finite:
+                check_gram_rank(problem, evaluation.jacobian, evaluation.final_state)
+        if status is Status.CONVERGED and evaluation.finite:
+            budget = settings.max_iterations - (len(history) - 1 if history else 0)
+            status, lam, evaluation = self._iterate(self.end_point_map, lam, evaluation, history, budget)
+        elif not evaluation.finite:
+            status = Status.DIVERGED
         elapsed = time.perf_counter() - started
         norms = np.array([n for n, _ in history])
         steps = np.array([a for _, a in history])
@@ -293,7 +296,9 @@ def gram_rank(jacobian: np.ndarray) -> tuple[int, np.ndarray]:
 def check_gram_rank(problem: Problem, jacobian: np.ndarray, end_point: np.ndarray) -> None:
     """Refuse, naming the joints, a lambda0 along which the Gram matrix (9) is rank-deficient.
 
-    ``jacobian`` is dx(T)/dlambda; the rank is that of the goal's rows, dk/dx dx(T)/dlambda.
+    ``jacobian`` is dx(T)/dlambda (with multiple shooting, along lambda0's lifted motion with
+    the defects held: :meth:`~uaplan.shooting.ShootingMap.condensed_jacobian`); the rank is that
+    of the goal's rows, dk/dx dx(T)/dlambda.
     """
     target = problem.target
     output = jacobian if isinstance(target, StateGoal) else target.jacobian(end_point) @ jacobian

@@ -89,9 +89,10 @@ class ShootingMap:
         nodes += [z[s + i * n: s + (i + 1) * n] for i in range(self.segments - 1)]
         return z[:s], nodes
 
-    def initial_point(self, lam: np.ndarray, trajectory: Trajectory) -> np.ndarray:
+    def initial_point(self, lam: np.ndarray, trajectory: Trajectory | None) -> np.ndarray:
         """z0: lambda0 with the nodes on the straight line from the start to the goal state, or
-        (for a goal that is not a state) where lambda0's own motion ``trajectory`` passes."""
+        (for a goal that is not a state) where lambda0's own motion ``trajectory`` passes (only
+        then is it needed)."""
         start = np.asarray(self.problem.start, float)
         fractions = self.edges[1:-1] / self.problem.horizon
         if isinstance(self.problem.target, StateGoal):
@@ -100,6 +101,22 @@ class ShootingMap:
             nodes = [np.array([np.interp(t, trajectory.t, trajectory.x[:, j]) for j in range(self.n)])
                      for t in self.edges[1:-1]]
         return np.concatenate([np.asarray(lam, float)] + nodes)
+
+    def condensed_jacobian(self, evaluation: ShootingEvaluation) -> np.ndarray:
+        """d x(T) / d lambda with the linearized defects held at zero (2n, s).
+
+        The nodes' columns are eliminated: the defect rows D_s ds + D_lambda dlambda = 0 (D_s
+        block bidiagonal with -I on its diagonal, always invertible) give ds, and
+        dx(T) = F_lambda dlambda + F_s ds.  On a continuous motion (the nodes on it) this is the
+        single-shooting dx(T)/dlambda by the chain rule.
+        """
+        s = self.parameter_size
+        F = evaluation.jacobian
+        if self.segments == 1:
+            return F
+        D = evaluation.defect_jacobian
+        ds = np.linalg.solve(D[:, s:], -D[:, :s])
+        return F[:, :s] + F[:, s:] @ ds
 
     def __call__(self, z: np.ndarray, jacobian: bool = False) -> ShootingEvaluation:
         z = np.asarray(z, float)
