@@ -116,7 +116,6 @@ class EndPointMap:
         stage_times = self.t[:-1, None] + self.h * integrator.c[None, :]
         self._phi = basis.values(stage_times)  # (steps, stages, k)
         self._phi_grid = basis.values(self.t)
-        self._couplings = integrator.couplings()
         self._weights = [float(w) for w in integrator.b]
         self._compiled = select_kernel(system.robot, kernel)
         self.kernel = "python" if self._compiled is None else "compiled"
@@ -173,10 +172,9 @@ class EndPointMap:
         s = lead + self.parameter_size  # columns: d/dx0 (lead of them), then d/dlambda
         m, nf = self.m, self.basis.n_functions
         system, penalty = self.system, self.penalty
-
-
         # (stage, weight, [(j, h a_ij)]) with the step size folded in once
-        scheme = [(i, w, [(j, h * a) for j, a in c]) for i, (w, c) in enumerate(zip(self._weights, self._couplings))]
+        couplings = self.integrator.couplings()
+        scheme = [(i, w, [(j, h * a) for j, a in c]) for i, (w, c) in enumerate(zip(self._weights, couplings))]
         U = self.controls(lam)
         phi = self._phi
         X = np.empty((self.steps + 1, n))
