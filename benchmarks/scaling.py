@@ -8,6 +8,7 @@ from __future__ import annotations
 
 import argparse
 import os
+import resource
 import time
 import tracemalloc
 
@@ -42,6 +43,20 @@ def seconds_per_evaluation(robot: uaplan.Robot, steps: int, harmonics: int, repe
     return best
 
 
+def pinocchio_floor(robot: uaplan.Robot, repeats: int = 20000) -> float:
+    """Seconds of the three Pinocchio calls behind one RK4 stage with sensitivities, from Python."""
+    import pinocchio as pin
+
+    model, data = robot.model, robot.model.createData()
+    q, v, a = pin.neutral(model), np.full(model.nv, 0.1), np.full(model.nv, 0.2)
+    started = time.perf_counter()
+    for _ in range(repeats):
+        pin.crba(model, data, q)
+        pin.rnea(model, data, q, v, a)
+        pin.computeRNEADerivatives(model, data, q, v, a)
+    return (time.perf_counter() - started) / repeats
+
+
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--out", default=os.path.join(HERE, "scaling.png"))
@@ -72,13 +87,21 @@ def main() -> None:
         by_robot.append(seconds_per_evaluation(robot, 1000, 4))
         print(f"  {name:24s}: {by_robot[-1] * 1e3:8.1f} ms")
 
-    tracemalloc.start()
-    seconds_per_evaluation(pr, 1000, 4, repeats=1)
-    first = tracemalloc.get_traced_memory()[1]
-    seconds_per_evaluation(pr, 1000, 4, repeats=5)
-    after = tracemalloc.get_traced_memory()[1]
-    tracemalloc.stop()
-    print(f"peak traced memory: {first / 2**20:.1f} MiB after one evaluation, {after / 2**20:.1f} MiB after six")
+    floor = pinocchio_floor(pr)
+    print(f"Pinocchio calls one RK4 stage with sensitivities needs (crba, rnea, computeRNEADerivatives), "
+          f"called from Python: {floor * 1e6:.1f} us; the compiled kernel's whole stage: "
+          f"{by_steps[3] / 4000 * 1e6:.1f} us ({by_steps[3] / 4000 / floor:.2f}x that floor)")
+
+    print("peak memory of a whole plan against its iterations (PR-bar swing-up, RK4 x 1000):")
+    task = uaplan.load_task(os.path.join(ROOT, "examples", "pr_frictionless.yaml")).problem
+    for budget in (5, 20, 59):
+        tracemalloc.start()
+        result = uaplan.plan(task.with_settings(max_iterations=budget))
+        peak = tracemalloc.get_traced_memory()[1]
+        tracemalloc.stop()
+        rss = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024
+        print(f"  {result.iterations:3d} iterations ({result.status.value:14s}): peak traced {peak / 2**20:5.1f} MiB, "
+              f"process peak RSS {rss:6.1f} MiB")
 
     import matplotlib
 
