@@ -86,9 +86,36 @@ def test_the_spot_check_catches_wrong_dynamics():
 
 @needs_kernel
 def test_compiled_resimulation_reports_a_motion_that_is_not_finite():
+    from scipy.integrate._ivp import dop853_coefficients as c
+
+    problem, lam = planned("pr_friction.yaml")
+    coefficients = lam.copy().reshape(1, -1)
+    coefficients[0, 3] = np.inf
+    kind, params = problem.basis.compiled_spec()
+    kernel = verification._compiled(problem)
+    *_, failure = kernel.resimulate(coefficients, kind, np.asarray(params, float), problem.horizon,
+                                    np.asarray(problem.start, float), 1e-11, 1e-12, np.linspace(0, 1, 11),
+                                    c.A, c.B, c.C, c.E3, c.E5, c.D, False)
+    assert "not finite" in failure
+
+
+@pytest.mark.parametrize("method", ["scipy", "auto"])
+def test_a_lambda_that_is_not_finite_fails_without_integrating(method):
     problem, lam = planned("pr_friction.yaml")
     lam = lam.copy()
-    lam[3] = np.inf
-    result = verify(problem, lam, "compiled")
-    assert not result.success and result.terminal_error == np.inf and "not finite" in result.message
+    lam[3] = np.nan  # scipy's DOP853 once shrank its step forever on this
+    result = verify(problem, lam, method)
+    assert not result.success and result.terminal_error == np.inf and "lambda is not finite" in result.message
     assert all(not b.held for b in result.bounds)
+
+
+def test_scipy_resimulation_stops_where_the_motion_stops_being_finite(monkeypatch):
+    problem, lam = planned("pr_friction.yaml")
+    dynamics = problem.system.dynamics
+
+    def blows_up(x, u):
+        return dynamics(x, u) if abs(x[0]) < 0.1 else np.full_like(x, np.nan)
+
+    monkeypatch.setattr(problem.system, "dynamics", blows_up)
+    result = verify(problem, lam, "scipy")
+    assert not result.success and "not finite" in result.message and result.terminal_error == np.inf

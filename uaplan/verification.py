@@ -97,6 +97,10 @@ def _sample(sol, t: np.ndarray) -> np.ndarray:
     return x
 
 
+class _NotFinite(Exception):
+    """The re-simulated motion left the finite numbers."""
+
+
 def verify(problem, lam: np.ndarray, method: str = "auto") -> Verification:
     """Re-simulate ``problem`` under parameters ``lam`` with DOP853 and measure it.
 
@@ -114,6 +118,8 @@ def verify(problem, lam: np.ndarray, method: str = "auto") -> Verification:
     coefficients = np.asarray(lam, float).reshape(m, basis.n_functions)
     T = problem.horizon
     t = np.linspace(0.0, T, max(SAMPLES, int(SAMPLES * T)))
+    if not np.all(np.isfinite(coefficients)):
+        return _failed(problem, t, "lambda is not finite")
     needs_torque = any(b.kind == "torque" for b in problem.bounds)
     kernel = None if method == "scipy" else _compiled(problem)
     if method == "compiled" and kernel is None:
@@ -131,20 +137,24 @@ def verify(problem, lam: np.ndarray, method: str = "auto") -> Verification:
             kernel = None  # the compiled model disagrees with the Python one: trust scipy on the latter
     if kernel is None:
         def rhs(time_, state):
-            return system.dynamics(state, coefficients @ basis.values(time_))
+            derivative = system.dynamics(state, coefficients @ basis.values(time_))
+            if not np.all(np.isfinite(derivative)):
+                raise _NotFinite  # scipy's step control would shrink the step forever on NaN
+            return derivative
 
-        with np.errstate(all="ignore"):
-            sol = solve_ivp(rhs, (0.0, T), problem.start, method="DOP853", rtol=RTOL, atol=ATOL, dense_output=True)
-        failure = None if sol.success and np.all(np.isfinite(sol.y[:, -1])) else sol.message
-        message = sol.message
-        if failure is None:
-            x, end = _sample(sol, t), sol.y[:, -1]
+        try:
+            with np.errstate(all="ignore"):
+                sol = solve_ivp(rhs, (0.0, T), problem.start, method="DOP853", rtol=RTOL, atol=ATOL,
+                                dense_output=True)
+        except _NotFinite:
+            failure = message = "the motion is not finite"
+        else:
+            failure = None if sol.success and np.all(np.isfinite(sol.y[:, -1])) else sol.message
+            message = sol.message
+            if failure is None:
+                x, end = _sample(sol, t), sol.y[:, -1]
     if failure is not None or not np.all(np.isfinite(end)):
-        n = problem.robot.state_dim
-        nan_bounds = tuple(
-            BoundReport(b.label, b.lower, b.upper, np.nan, np.nan, np.inf, -np.inf) for b in problem.bounds
-        )
-        return Verification(t, np.full((t.size, n), np.nan), np.inf, nan_bounds, False, message)
+        return _failed(problem, t, message)
     x[-1] = end
     terminal_error = float(np.linalg.norm(problem.target.error(end)))
     u = None  # the controls on the samples, only where a bound needs them
@@ -154,6 +164,12 @@ def verify(problem, lam: np.ndarray, method: str = "auto") -> Verification:
         tau = np.array([system.torque(xk, uk) for xk, uk in zip(x, u)])
     bounds = tuple(report_bound(b, b.values(x, u, tau)) for b in problem.bounds)
     return Verification(t, x, terminal_error, bounds, True, message)
+
+
+def _failed(problem, t: np.ndarray, message: str) -> Verification:
+    """The report of a re-simulation that did not reach T: nothing reached, every bound lost."""
+    nan_bounds = tuple(BoundReport(b.label, b.lower, b.upper, np.nan, np.nan, np.inf, -np.inf) for b in problem.bounds)
+    return Verification(t, np.full((t.size, problem.robot.state_dim), np.nan), np.inf, nan_bounds, False, message)
 
 
 #: Samples (indices into the sample grid) at which the compiled dynamics are checked against
