@@ -98,7 +98,7 @@ def reach(change):
     (lambda g: g.pop("position"), "goal.position", "is required"),
     (lambda g: g.update(position=[0, 1]), "goal.position", "three numbers"),
     (lambda g: g.update(axes=["x", "w"]), "goal.axes", "among x, y, z"),
-    (lambda g: g.update(rest=["knee"]), "goal.rest[0]", "joint not in the URDF"),
+    (lambda g: g.update(rest=["knee"]), "goal.rest[0]", "not in the model (joints: shoulder, elbow)"),
     (lambda g: g.update(rest="some"), "goal.rest", "none, passive, all"),
     (lambda g: g.update(orientation=[0, 0, 0]), "goal.orientation", "unknown key"),
 ])

@@ -14,12 +14,24 @@ class UaplanError(Exception):
     """Base class of every error raised by uaplan."""
 
 
-class ModelError(UaplanError):
-    """The robot model cannot be used for planning (bad URDF, joint, passive mask, inertia)."""
-
-
 #: The ``value`` of a :class:`TaskError` for a key that is missing.
 MISSING = type("Missing", (), {"__repr__": lambda self: "<missing>"})()
+
+
+class ModelError(UaplanError):
+    """The robot model cannot be used for planning (bad URDF, joint, passive mask, inertia).
+
+    Attributes:
+        argument: Where an argument of the raising constructor is at fault, its name and item,
+            e.g. ``passive[1]`` or ``friction.elbow`` (``None`` when no single argument is), so
+            that a task file can name its own key.
+        value: The offending value of that argument.
+    """
+
+    def __init__(self, message: str, argument: str | None = None, value: Any = MISSING):
+        super().__init__(message)
+        self.argument = argument
+        self.value = value
 
 
 class TaskError(UaplanError):

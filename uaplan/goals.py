@@ -86,9 +86,13 @@ class FrameGoal(Goal):
         model = robot.model
         if not model.existFrame(frame):
             names = sorted({f.name for f in model.frames if f.name != "universe"})
-            raise ModelError(f"{robot.source}: no frame {frame!r} (frames: {', '.join(names)})")
-        if not axes or any(a not in AXES for a in axes) or len(set(axes)) != len(axes):
-            raise ModelError(f"axes must be distinct letters of 'xyz', got {axes!r}")
+            raise ModelError(f"{robot.source}: no frame {frame!r} (frames: {', '.join(names)})", "frame", frame)
+        if not isinstance(axes, str) or not axes or any(a not in AXES for a in axes) or len(set(axes)) != len(axes):
+            raise ModelError(f"axes must be distinct world axes among x, y, z (e.g. 'xz'), got {axes!r}", "axes", axes)
+        for i, name in enumerate(rest):
+            if name not in robot.joint_names:
+                raise ModelError(f"{robot.source}: joint {name!r} to be at rest is not in the model "
+                                 f"(joints: {', '.join(robot.joint_names)})", f"rest[{i}]", name)
         self.robot = robot
         self.frame = frame
         self.frame_id = model.getFrameId(frame)

@@ -118,11 +118,10 @@ class Robot:
         if len(names) < 2:
             raise ModelError(f"{source}: a robot needs at least two joints, found {names}")
         passive = list(passive)
-        unknown = [p for p in passive if p not in names]
-        if unknown:
-            raise ModelError(
-                f"{source}: passive joint(s) {unknown} not in the model (joints: {', '.join(names)})"
-            )
+        for i, p in enumerate(passive):
+            if p not in names:
+                raise ModelError(f"{source}: passive joint {p!r} not in the model (joints: {', '.join(names)})",
+                                 f"passive[{i}]", p)
         if not passive:
             raise ModelError(f"{source}: the passive list names no joint (joints: {', '.join(names)})")
         if len(set(passive)) == len(names):
@@ -146,16 +145,17 @@ class Robot:
             for name, value in friction.items():
                 if name not in names:
                     raise ModelError(
-                        f"{source}: friction names joint {name!r}, not in the model (joints: {', '.join(names)})"
-                    )
+                        f"{source}: friction names joint {name!r}, not in the model (joints: {', '.join(names)})",
+                        f"friction.{name}", value)
                 value = float(value)
                 if not np.isfinite(value) or value < 0:
-                    raise ModelError(f"{source}: friction of {name!r} must be >= 0, got {value}")
+                    raise ModelError(f"{source}: friction of {name!r} must be >= 0, got {value}",
+                                     f"friction.{name}", value)
                 self.model.damping[self.joint(name).idx_v] = value
         if gravity is not None:
             g = np.asarray(gravity, dtype=float)
             if g.shape != (3,) or not np.all(np.isfinite(g)):
-                raise ModelError(f"{source}: gravity must be three finite numbers, got {gravity!r}")
+                raise ModelError(f"{source}: gravity must be three finite numbers, got {gravity!r}", "gravity", gravity)
             self.model.gravity.linear = g
         self.data = self.model.createData()
 

@@ -165,10 +165,7 @@ def task_from_mapping(data: Any, base_dir: str = ".", path: str | None = None) -
         friction_spec = _mapping(robot_spec["friction"], "robot.friction")
         friction = {}
         for name, value in friction_spec.items():
-            key = f"robot.friction.{name}"
-            friction[name] = parse_number(value, key)
-            if friction[name] < 0:
-                raise TaskError(key, value, "must be >= 0 (viscous coefficient)")
+            friction[name] = parse_number(value, f"robot.friction.{name}")
     gravity = None
     if robot_spec.get("gravity") is not None:
         g = robot_spec["gravity"]
@@ -198,19 +195,18 @@ def _load_robot(urdf, passive, friction, gravity) -> Robot:
         model = load_model(urdf)
     except ModelError as e:
         raise TaskError("robot.urdf", urdf, str(e)) from e
-    names = [model.names[j] for j in range(1, model.njoints)]
-    for i, p in enumerate(passive):
-        if p not in names:
-            raise TaskError(f"robot.passive[{i}]", p, f"joint not in the URDF (joints: {', '.join(names)})")
-    if friction:
-        for name in friction:
-            if name not in names:
-                raise TaskError(f"robot.friction.{name}", friction[name],
-                                f"joint not in the URDF (joints: {', '.join(names)})")
     try:
         return Robot(model, passive, friction=friction, gravity=gravity, source=urdf)
     except ModelError as e:
-        raise TaskError("robot.passive", passive, str(e)) from e
+        raise _task_error(e, "robot", "robot.passive", passive) from e
+
+
+def _task_error(error: ModelError, section: str, key: str, value: Any) -> TaskError:
+    """A :class:`ModelError` as a TaskError at the task key of the argument it names (the
+    ``passive[1]`` of Robot is ``robot.passive[1]``), else at ``key`` with ``value``."""
+    if error.argument is None:
+        return TaskError(key, value, str(error))
+    return TaskError(f"{section}.{error.argument}", error.value, str(error))
 
 
 def _state(robot: Robot, spec: Any, key: str) -> np.ndarray:
@@ -237,9 +233,8 @@ def _goal(robot: Robot, spec: Any) -> np.ndarray | FrameGoal:
         return _state(robot, spec, "goal")
     spec = _mapping(spec, "goal", FRAME_GOAL_KEYS)
     frame = spec["frame"]
-    if not isinstance(frame, str) or not robot.model.existFrame(frame):
-        names = sorted({f.name for f in robot.model.frames if f.name != "universe"})
-        raise TaskError("goal.frame", frame, f"no such frame in the URDF (frames: {', '.join(names)})")
+    if not isinstance(frame, str):
+        raise TaskError("goal.frame", frame, "must be the name of a frame (link or joint) of the URDF")
 
     def vector(name, default=None):
         value = spec.get(name, default)
@@ -252,10 +247,10 @@ def _goal(robot: Robot, spec: Any) -> np.ndarray | FrameGoal:
     position = vector("position")
     point = vector("point", [0, 0, 0])
     axes = spec.get("axes", "xyz")
-    if isinstance(axes, list):
-        axes = "".join(str(a) for a in axes)
-    if not isinstance(axes, str) or not axes or any(a not in "xyz" for a in axes) or len(set(axes)) != len(axes):
-        raise TaskError("goal.axes", spec.get("axes"), "must be distinct world axes among x, y, z, e.g. [x, z]")
+    if isinstance(axes, list) and all(isinstance(a, str) for a in axes):
+        axes = "".join(axes)
+    if not isinstance(axes, str):
+        raise TaskError("goal.axes", axes, "must be distinct world axes among x, y, z, e.g. [x, z]")
     rest = spec.get("rest", "none")
     if rest == "none":
         rest = []
@@ -263,14 +258,12 @@ def _goal(robot: Robot, spec: Any) -> np.ndarray | FrameGoal:
         rest = [j.name for j in robot.passive_joints]
     elif rest == "all":
         rest = robot.joint_names
-    elif isinstance(rest, list) and all(isinstance(r, str) for r in rest):
-        for i, name in enumerate(rest):
-            if name not in robot.joint_names:
-                raise TaskError(f"goal.rest[{i}]", name,
-                                f"joint not in the URDF (joints: {', '.join(robot.joint_names)})")
-    else:
+    elif not (isinstance(rest, list) and all(isinstance(r, str) for r in rest)):
         raise TaskError("goal.rest", rest, "must be none, passive, all or a list of joint names")
-    return FrameGoal(robot, frame, position, point, axes, rest)
+    try:
+        return FrameGoal(robot, frame, position, point, axes, rest)
+    except ModelError as e:
+        raise _task_error(e, "goal", "goal", spec) from e
 
 
 def _bounds(robot: Robot, spec: Any) -> list[Bound]:
