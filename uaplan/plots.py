@@ -159,7 +159,7 @@ def plot_path(problem: Problem, result, out_dir: str, postures: int = POSTURES) 
                     linewidth=1)
         ax.plot([], [], color="C3", linestyle="--", label="goal posture")
     else:  # a frame goal: the path of its point and the target
-        path = np.array([target.point_position(x) for x in result.x])
+        path = result.goal_path  # (K, 3) on the grid; empty where the motion is not finite
         ax.plot(path[:, a], path[:, b], color="C1", linewidth=1.5, label=f"{target.frame} (goal point)")
         ax.plot(target.position[a], target.position[b], marker="x", color="C3", markersize=12, mew=2.5,
                 linestyle="none", label="target")

@@ -62,7 +62,8 @@ class PlanResult:
             state goal; e.g. ``tip.x`` for a frame goal).
         goal_error: That error at the re-simulated end state.
         goal_path: For a frame goal, the world path (K, 3) of its point on the grid ``t``
-            (empty for a state goal).
+            (empty for a state goal), computed when first asked for.
+        problem: The :class:`~uaplan.problem.Problem` that was solved.
     """
 
     status: Status
@@ -80,18 +81,26 @@ class PlanResult:
     attempts: int = 1
     goal_labels: tuple[str, ...] = ()
     goal_error: np.ndarray = field(default_factory=lambda: np.zeros(0))
-    goal_path: np.ndarray = field(default_factory=lambda: np.zeros((0, 3)))
-    #: The control system the torques are computed with.
-    system: object = field(default=None, repr=False, compare=False)
+    problem: object = field(default=None, repr=False, compare=False)
 
+    # derived on the grid when first read (a model call per grid point, not part of the solve)
     @cached_property
     def tau(self) -> np.ndarray:
-        if self.system is None or not np.all(np.isfinite(self.x)):
+        if self.problem is None or not np.all(np.isfinite(self.x)):
             tau = np.full_like(self.u, np.nan)
         else:
-            tau = np.array([self.system.torque(x, u) for x, u in zip(self.x, self.u)]).reshape(self.u.shape)
+            system = self.problem.system
+            tau = np.array([system.torque(x, u) for x, u in zip(self.x, self.u)]).reshape(self.u.shape)
         tau.setflags(write=False)
         return tau
+
+    @cached_property
+    def goal_path(self) -> np.ndarray:
+        point = getattr(getattr(self.problem, "target", None), "point_position", None)
+        path = np.array([point(x) for x in self.x]) if point is not None and np.all(np.isfinite(self.x)) \
+            else np.zeros((0, 3))
+        path.setflags(write=False)
+        return path
 
     @property
     def success(self) -> bool:
@@ -119,14 +128,10 @@ class PlanResult:
         end = verification.x[-1]
         goal_error = problem.target.error(end) if np.all(np.isfinite(end)) else np.full(problem.target.dim, np.nan)
         goal_error.setflags(write=False)
-        point = getattr(problem.target, "point_position", None)
-        goal_path = np.array([point(x) for x in trajectory.x]) if point is not None and trajectory.finite \
-            else np.zeros((0, 3))
-        goal_path.setflags(write=False)
         return cls(status=status, message=MESSAGES[status], penalty=float(trajectory.penalty),
                    elapsed=float(elapsed), verification=verification,
                    state_labels=tuple(problem.robot.state_labels), goal_labels=tuple(problem.target.labels),
-                   goal_error=goal_error, goal_path=goal_path, system=problem.system, **arrays)
+                   goal_error=goal_error, problem=problem, **arrays)
 
     def summary(self) -> str:
         """A few lines for a terminal: status, iterations, errors, bounds, time."""
@@ -183,6 +188,7 @@ class SavedResult(NamedTuple):
     success: bool
     status: str
     message: str
+    goal_path: np.ndarray
 
 
 def load_result(path) -> SavedResult:
@@ -193,6 +199,7 @@ def load_result(path) -> SavedResult:
             return SavedResult(
                 path, data["t"], data["x"], data["u"], data["tau"], data["lambda"], data["error_norms"],
                 bool(data["success"]), str(data["status"]), str(data["message"]),
+                data["goal_path"] if "goal_path" in data else np.zeros((0, 3)),
             )
     except FileNotFoundError:
         raise ResultFileError(path, "does not exist") from None
