@@ -39,6 +39,18 @@ def test_solve_writes_result_and_exits_zero(tmp_path, capsys):
         assert list(r["state_labels"]) == ["shoulder.position", "shoulder.velocity", "elbow.position", "elbow.velocity"]
 
 
+def test_a_coarse_grid_is_refined_and_says_so(tmp_path, capsys):
+    task = copy_example(tmp_path, "rr_friction.yaml", steps=30)
+    out = tmp_path / "result.npz"
+    assert main(["solve", task, "--output", str(out)]) == 0
+    printed = capsys.readouterr().out
+    assert "the plan misses the dense re-simulation by" in printed and "grid refined to" in printed
+    assert "status: converged" in printed and "grid refined 1x to" in printed
+    with np.load(out) as r:
+        assert int(r["refinements"]) == 1 and int(r["steps"]) > 60 and r["t"].shape == (int(r["steps"]) + 1,)
+        assert float(r["verified_terminal_error"]) <= 1e-6
+
+
 def test_not_converged_writes_unsuccessful_result_and_exits_one(tmp_path, capsys):
     task = copy_example(tmp_path, "pr_friction.yaml", max_iterations=2, steps=100)
     out = tmp_path / "result.npz"

@@ -3,7 +3,9 @@
 Every plan is judged by the dense DOP853 re-simulation, not by the planner's own RK4 grid.
 """
 
+import math
 import os
+from dataclasses import replace
 
 import numpy as np
 import pytest
@@ -103,10 +105,40 @@ def test_divergent_start_is_a_status_not_an_exception():
 
 def test_unverified_when_grid_is_too_coarse():
     """Converged on a 30-step RK4 grid, but the dense re-simulation misses the goal."""
-    problem = load_task(os.path.join(EXAMPLES, "rr_friction.yaml")).problem.with_settings(steps=30)
+    problem = load_task(os.path.join(EXAMPLES, "rr_friction.yaml")).problem.with_settings(steps=30, refinements=0)
     result = plan(problem)
     assert result.status is Status.UNVERIFIED and not result.success
     assert result.error_norms[-1] <= 1e-6 < result.verification.terminal_error
+    assert "raise solver.steps or solver.refinements" in result.message
+
+
+def test_a_grid_too_coarse_is_refined_until_the_plan_verifies():
+    problem = load_task(os.path.join(EXAMPLES, "rr_friction.yaml")).problem.with_settings(steps=30)
+    reports = []
+    result = plan(problem, callback=reports.append)
+    assert result.success, result.message
+    assert result.verification.terminal_error <= 1e-6
+    # RK4's error ~ h^4: the missed error e of the 30-step plan asks for (e / 1e-7)^(1/4) times the steps
+    missed = plan(problem.with_settings(refinements=0)).verification.terminal_error
+    assert result.refinements == 1
+    assert result.problem.settings.steps == math.ceil(30 * min(16, max(2, (missed / 1e-7) ** 0.25))) > 60
+    # the history runs on: a restart entry (step 0) per refinement, iterations counted without them
+    assert np.count_nonzero(result.step_sizes == 0) == 1 + result.refinements
+    assert result.iterations == len(result.error_norms) - 1 - result.refinements
+    assert [r.iteration for r in reports] == list(range(len(result.error_norms)))
+    np.testing.assert_allclose([r.error_norm for r in reports], result.error_norms)
+    # the plan is the fine grid's: planning again on that grid from its lambda takes no step
+    again = plan(replace(result.problem, initial=result.lam))
+    assert again.iterations == 0 and again.success
+    assert f"grid refined {result.refinements}x to {result.problem.settings.steps} steps" in result.summary()
+
+
+def test_refinements_must_be_a_count():
+    from uaplan import SolverSettings, TaskError
+
+    for bad in (-1, 1.5, True):
+        with pytest.raises(TaskError, match="solver.refinements"):
+            SolverSettings(refinements=bad)
 
 
 def test_result_torque_is_feedback_law_on_grid():

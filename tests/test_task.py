@@ -81,6 +81,7 @@ ERRORS = {
     "wrong type": (lambda d: d.update(bounds={"joint": "cart"}), "bounds", "must be a list"),
     "non-positive horizon": (lambda d: d.update(horizon=0), "horizon", "must be > 0"),
     "non-positive steps": (lambda d: d["solver"].update(steps=-5), "solver.steps", "positive integer"),
+    "negative refinements": (lambda d: d["solver"].update(refinements=-1), "solver.refinements", "integer >= 0"),
     "non-positive gamma": (lambda d: d["solver"].update(gamma=0), "solver.gamma", "must be > 0"),
     "harmonics": (lambda d: d["control"].update(harmonics=-2), "control.harmonics", "-2"),
     "lambda0 length": (lambda d: d["control"].update(initial=[1, 0]), "control.initial", "must have 9 entries"),

@@ -161,7 +161,8 @@ def describe(task: Task) -> str:
     s = problem.settings
     lines.append(f"solver: gamma {s.gamma:g}, tolerance {s.tolerance:g}, {s.integrator} x {s.steps} steps, beta {s.beta:g}, "
                  f"max_iterations {s.max_iterations}, {problem.end_point_map().kernel} kernel"
-                 + (f", multiple shooting over {s.segments} segments" if s.segments > 1 else ""))
+                 + (f", multiple shooting over {s.segments} segments" if s.segments > 1 else "")
+                 + (f", up to {s.refinements} grid refinements" if s.refinements else ""))
     return "\n".join(lines)
 
 
@@ -203,7 +204,15 @@ def solve_command(args: argparse.Namespace) -> int:
         if args.restarts > 1 and not args.quiet:
             print(f"initial guess {attempt} of {args.restarts}: {result.message}", flush=True)
 
-    result = plan(problem, callback=progress, restarts=args.restarts, seed=args.seed, on_attempt=on_attempt)
+    def on_refine(steps: int, result) -> None:
+        if progress is not None:
+            progress.close()
+            print(f"the plan misses the dense re-simulation by {result.verification.terminal_error:.2e}"
+                  f"{'' if result.verification.bounds_held else ' or crosses a bound'}: "
+                  f"grid refined to {steps} steps", flush=True)
+
+    result = plan(problem, callback=progress, restarts=args.restarts, seed=args.seed, on_attempt=on_attempt,
+                  on_refine=on_refine)
     print(result.summary())
     if args.output is not None:
         _write_atomically(result, args.output)

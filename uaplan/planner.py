@@ -55,6 +55,7 @@ import numpy as np
 from .end_point_map import Trajectory
 from .errors import ModelError
 from .goals import StateGoal
+from .integrators import INTEGRATORS
 from .problem import Problem
 from .result import PlanResult, Status
 from .shooting import ShootingEvaluation, ShootingMap
@@ -69,6 +70,8 @@ MONOTONE_REACH = 1.0 / 16.0
 UPHILL_FACTOR = 2.0
 #: The penalty row enters J once the penalty exceeds this fraction of its target P*.
 ROW_ACTIVATION = 1e-2
+#: A refined grid aims at this fraction of the tolerance for the re-simulated terminal error.
+REFINE_AIM = 0.1
 #: Singular values of J below this fraction of the largest are discarded.
 RCOND = 1e-13
 #: Along lambda0, a singular value of dx(T)/dlambda below this fraction of the largest means
@@ -329,12 +332,54 @@ def initial_guesses(problem: Problem, count: int, seed: int = 0) -> list[np.ndar
     return [base] + [base + scale * rng.standard_normal(base.size) for _ in range(count - 1)]
 
 
+def solve_refining(problem: Problem, callback: Callable[[Iteration], None] | None = None,
+                   on_refine: Callable[[int, PlanResult], None] | None = None) -> PlanResult:
+    """Solve on the problem's grid; while a plan converges there but fails the dense
+    re-simulation (UNVERIFIED), refine the grid and continue from its lambda by single shooting
+    (it starts near the solution: two or three iterations per refinement), at most
+    ``settings.refinements`` times.  The result carries the whole history, the total time, and
+    in ``refinements`` and ``problem.settings.steps`` how far the grid was refined.
+
+    A missed goal is the grid's discretization error e ~ h^p (p the integrator's order), so the
+    steps grow by (e / (REFINE_AIM tolerance))^(1/p), at least 2 and at most 16 times; a crossed
+    bound alone doubles them.  ``on_refine`` is called with (new steps, the unverified result)
+    before each refinement.
+    """
+    result = ImbalancedJacobianPlanner(problem, callback).solve()
+    norms, steps, elapsed, done = [result.error_norms], [result.step_sizes], result.elapsed, 0
+    while result.status is Status.UNVERIFIED and done < problem.settings.refinements:
+        done += 1
+        settings = problem.settings
+        missed = result.verification.terminal_error
+        factor = 2.0
+        if math.isfinite(missed) and missed > settings.tolerance:
+            order = INTEGRATORS[settings.integrator].order
+            factor = min(16.0, max(2.0, (missed / (REFINE_AIM * settings.tolerance)) ** (1.0 / order)))
+        problem = replace(problem.with_settings(steps=math.ceil(factor * settings.steps), segments=1),
+                          initial=result.lam)
+        if on_refine is not None:
+            on_refine(problem.settings.steps, result)
+        offset = sum(len(n) for n in norms)
+        numbered = None if callback is None else (lambda it, k=offset: callback(it._replace(iteration=it.iteration + k)))
+        result = ImbalancedJacobianPlanner(problem, numbered).solve()
+        norms.append(result.error_norms)
+        steps.append(result.step_sizes)
+        elapsed += result.elapsed
+    if not done:
+        return result
+    history = {name: np.concatenate(parts) for name, parts in (("error_norms", norms), ("step_sizes", steps))}
+    for array in history.values():
+        array.setflags(write=False)
+    return replace(result, elapsed=elapsed, refinements=done, **history)
+
+
 def plan(
     problem: Problem,
     callback: Callable[[Iteration], None] | None = None,
     restarts: int = 1,
     seed: int = 0,
     on_attempt: Callable[[int, PlanResult], None] | None = None,
+    on_refine: Callable[[int, PlanResult], None] | None = None,
 ) -> PlanResult:
     """Plan a motion for ``problem`` with the imbalanced Jacobian algorithm (19).
 
@@ -345,6 +390,8 @@ def plan(
             :func:`initial_guesses`); the first verified plan is kept.
         seed: Seed of the random guesses.
         on_attempt: Called with (attempt number, result) after each attempt.
+        on_refine: Called with (new steps, unverified result) before each grid refinement
+            (see :func:`solve_refining`).
 
     Returns:
         The :class:`~uaplan.result.PlanResult` (of the first verified attempt, else of the one
@@ -354,7 +401,7 @@ def plan(
     for attempt, guess in enumerate(initial_guesses(problem, restarts, seed), start=1):
         trial = problem if attempt == 1 else replace(problem, initial=guess)
         try:
-            result = ImbalancedJacobianPlanner(trial, callback).solve()
+            result = solve_refining(trial, callback, on_refine)
         except ModelError:
             if attempt == 1:
                 raise  # the task's own lambda0 is singular: refused

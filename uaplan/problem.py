@@ -46,6 +46,9 @@ class SolverSettings:
         segments: Shooting segments: 1 (the default) is the paper's single shooting; S > 1 first
             solves with the states at S - 1 interior nodes as further unknowns, started on the
             straight line from start to goal (:mod:`uaplan.shooting`); ``steps`` are shared out.
+        refinements: How many times a plan that converged on the grid but fails the dense
+            re-simulation may refine the grid and continue from its lambda (0: never; see
+            :func:`uaplan.planner.solve_refining`).
     """
 
     gamma: float = 0.5
@@ -59,6 +62,7 @@ class SolverSettings:
     integrator: str = "rk4"
     kernel: str = "auto"
     segments: int = 1
+    refinements: int = 3
 
     def __post_init__(self):
         def positive(name, integer=False):
@@ -81,6 +85,9 @@ class SolverSettings:
             positive(name)
         for name in ("max_iterations", "steps", "segments"):
             positive(name, integer=True)
+        r = self.refinements
+        if isinstance(r, bool) or not isinstance(r, (int, np.integer)) or r < 0:
+            raise TaskError("solver.refinements", r, "must be an integer >= 0")
         if self.gamma > self.max_step:
             raise TaskError("solver.gamma", self.gamma, f"must not exceed solver.max_step = {self.max_step}")
         if self.penalty_target >= 1:

@@ -33,8 +33,8 @@ MESSAGES = {
     Status.STALLED: "stalled: no step along the Jacobian direction reduces the error "
     "(bounds too tight for the horizon and basis, or a singular configuration)",
     Status.DIVERGED: "diverged: the simulated motion is not finite (the initial controls are too large?)",
-    Status.UNVERIFIED: "converged on the RK4 grid, but the dense re-simulation misses the goal or a bound: "
-    "raise solver.steps",
+    Status.UNVERIFIED: "converged on the integration grid, but the dense re-simulation misses the goal or a bound "
+    "(after the grid refinements solver.refinements allows): raise solver.steps or solver.refinements",
 }
 
 
@@ -58,6 +58,8 @@ class PlanResult:
         verification: The dense re-simulation.
         state_labels: Names of the components of x.
         attempts: Initial guesses tried to get this result (``plan(..., restarts=K)``).
+        refinements: Times the grid was refined after a plan failed the dense re-simulation
+            (the final grid is ``problem.settings.steps``).
         goal_labels: A name per row of the goal's error k(x(T)) - y_d (the state's labels for a
             state goal; e.g. ``tip.x`` for a frame goal).
         goal_error: That error at the re-simulated end state.
@@ -79,6 +81,7 @@ class PlanResult:
     verification: Verification
     state_labels: tuple[str, ...]
     attempts: int = 1
+    refinements: int = 0
     goal_labels: tuple[str, ...] = ()
     goal_error: np.ndarray = field(default_factory=lambda: np.zeros(0))
     problem: object = field(default=None, repr=False, compare=False)
@@ -109,8 +112,9 @@ class PlanResult:
 
     @property
     def iterations(self) -> int:
-        """Jacobian iterations taken (not counting lambda0)."""
-        return max(len(self.error_norms) - 1, 0)
+        """Jacobian iterations taken (the steps of the history; lambda0 and the restarts of a
+        refined grid have step 0)."""
+        return int(np.count_nonzero(self.step_sizes))
 
     @classmethod
     def build(cls, problem, lam, trajectory: Trajectory, status, error_norms, step_sizes, elapsed, verification):
@@ -139,7 +143,8 @@ class PlanResult:
         lines = [
             f"status: {self.message}",
             f"iterations: {self.iterations}, time: {self.elapsed:.2f} s"
-            + (f", initial guesses tried: {self.attempts}" if self.attempts > 1 else ""),
+            + (f", initial guesses tried: {self.attempts}" if self.attempts > 1 else "")
+            + (f", grid refined {self.refinements}x to {self.problem.settings.steps} steps" if self.refinements else ""),
             f"error norm (planner): {self.error_norms[-1]:.3e}" if self.error_norms.size else "error norm: n/a",
             f"terminal error (dense re-simulation): {v.terminal_error:.3e}",
         ]
@@ -160,6 +165,8 @@ class PlanResult:
             error_norms=self.error_norms, step_sizes=self.step_sizes,
             success=np.bool_(self.success), status=np.str_(self.status.value), message=np.str_(self.message),
             iterations=np.int64(self.iterations), attempts=np.int64(self.attempts), elapsed=np.float64(self.elapsed),
+            refinements=np.int64(self.refinements),
+            steps=np.int64(self.problem.settings.steps if self.problem is not None else len(self.t) - 1),
             penalty=np.float64(self.penalty), state_labels=np.array(self.state_labels),
             verified_terminal_error=np.float64(v.terminal_error),
             bound_labels=np.array([b.label for b in v.bounds], dtype=str),

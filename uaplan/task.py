@@ -366,8 +366,8 @@ def _settings(spec: Any) -> SolverSettings:
     spec = _mapping(spec, "solver", SOLVER_KEYS)
     values = {}
     for name, value in spec.items():
-        if name in ("integrator", "kernel"):
-            values[name] = value  # checked against the known schemes by SolverSettings
+        if name in ("integrator", "kernel", "refinements"):
+            values[name] = value  # checked by SolverSettings
         else:
             values[name] = _positive(value, f"solver.{name}", integer=name in INTEGER_SOLVER_KEYS)
     return SolverSettings(**values)
