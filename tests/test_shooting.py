@@ -141,3 +141,21 @@ def test_nodes_whose_motion_is_not_finite_hand_over_to_single_shooting():
     result = planner.solve()
     assert result.success and result.iterations == single.iterations
     np.testing.assert_allclose(result.lam, single.lam, atol=1e-12)
+
+
+def test_a_lifted_iteration_without_progress_hands_over_to_single_shooting_from_lambda0():
+    # the acrobot swing-up: multiple shooting stays at an error of 3.4 from its 19th iteration
+    from uaplan.planner import LIFTED_PATIENCE
+
+    problem = load_task(os.path.join(EXAMPLES, "acrobot_swing_up.yaml")).problem
+    single = plan(problem)
+    lifted = plan(problem.with_settings(segments=4))
+    assert single.success and lifted.success, lifted.message
+    restarts = np.flatnonzero(lifted.step_sizes == 0)
+    assert len(restarts) == 2  # lambda0 of the lifted map, then lambda0 of single shooting
+    handover = restarts[1]
+    assert handover > LIFTED_PATIENCE
+    # after the handover the history is the paper's single shooting from lambda0, step for step
+    np.testing.assert_allclose(lifted.error_norms[handover:], single.error_norms, rtol=1e-9)
+    np.testing.assert_allclose(lifted.lam, single.lam, atol=1e-12)
+    assert lifted.iterations == handover - 1 + single.iterations

@@ -34,6 +34,12 @@ binds.  The changes, and why each is there:
 * **Forward trials.**  While trial steps tend to fail, or when quadratic convergence predicts
   the last step, trials are integrated without the sensitivities (a third of the cost) and the
   Jacobian once, at the step taken, if it is still needed.
+* **Handover.**  Multiple shooting (``segments`` > 1) that stalls, or goes ``LIFTED_PATIENCE``
+  iterations without lowering its best error, gives way to the paper's single shooting from
+  lambda0 (the acrobot swing-up: no progress after 19 lifted iterations, 8 single-shooting ones).
+* **Grid refinement.**  A plan that converges on its grid but fails the dense re-simulation is
+  continued on a finer grid (:func:`solve_refining`), the steps grown as the integrator's order
+  predicts for the missed error.
 * **Pseudo-inverse by SVD.**  J^# e is the minimum-norm least-squares solution, singular values
   below ``RCOND`` of the largest discarded, so a nearly singular J J^T gives no blow-up.
 
@@ -70,6 +76,11 @@ MONOTONE_REACH = 1.0 / 16.0
 UPHILL_FACTOR = 2.0
 #: The penalty row enters J once the penalty exceeds this fraction of its target P*.
 ROW_ACTIVATION = 1e-2
+#: The multiple-shooting iteration hands over to single shooting from lambda0 after this many
+#: iterations without lowering its best error by PROGRESS (the acrobot swing-up: best error 3.4
+#: from iteration 19 on; the slowest lifted run that converges waits 74).
+LIFTED_PATIENCE = 100
+PROGRESS = 1e-3
 #: A refined grid aims at this fraction of the tolerance for the re-simulated terminal error.
 REFINE_AIM = 0.1
 #: Singular values of J below this fraction of the largest are discarded.
@@ -200,21 +211,27 @@ class ImbalancedJacobianPlanner:
         previous = self._previous_norm
         return current < previous and current * current / previous < 0.1 * self.settings.tolerance
 
-    def _iterate(self, shooting, z, evaluation, history, budget):
+    def _iterate(self, shooting, z, evaluation, history, budget, restart=False, patience=None):
         """The iteration (19) on ``shooting`` from z: (status, z, evaluation) after at most
-        ``budget`` iterations; ``history`` collects (norm, step) pairs and numbers the reports."""
+        ``budget`` iterations; ``history`` collects (norm, step) pairs and numbers the reports
+        (z's own entry, step 0, when the history is empty or on a ``restart``).  With
+        ``patience``, it stops as STALLED once that many iterations have passed without lowering
+        the best error by ``PROGRESS``."""
         settings = self.settings
         e = self.error(evaluation)
         norm = float(np.linalg.norm(e))
-        if not history:
+        if not history or restart:
             history.append((norm, 0.0))
-            self._report(0, norm, evaluation, 0.0, 1)
+            self._report(len(history) - 1, norm, evaluation, 0.0, 1)
         alpha, best = settings.gamma, norm
         self._first_trial_taken = True
         self._previous_norm = math.inf
+        progressed = 0  # iterations since the best error last fell by PROGRESS
         for _ in range(budget):
             if norm <= settings.tolerance:
                 return Status.CONVERGED, z, evaluation
+            if patience is not None and progressed >= patience:
+                return Status.STALLED, z, evaluation
             d = self.direction(self.jacobian(evaluation), e)
             found = self._search(shooting, z, d, alpha, norm, best)
             if found is None:
@@ -223,6 +240,7 @@ class ImbalancedJacobianPlanner:
             alpha, evaluation, e, norm, downhill, trials = found
             z = z + alpha * d
             history.append((norm, alpha))
+            progressed = 0 if norm < (1.0 - PROGRESS) * best else progressed + 1
             best = min(best, norm)
             self._report(len(history) - 1, norm, evaluation, alpha, trials)
             alpha = min(2.0 * alpha, settings.max_step) if downhill else 0.5 * alpha
@@ -234,7 +252,9 @@ class ImbalancedJacobianPlanner:
         With ``settings.segments`` > 1 it first converges the multiple-shooting problem
         (:mod:`uaplan.shooting`), then finishes on the single-shooting map from its lambda (a
         step or two: the defects are already below the tolerance), so that lambda alone is the
-        plan to the tolerance.
+        plan to the tolerance.  Where the lifted iteration gives up (stalled, or no progress for
+        ``LIFTED_PATIENCE`` iterations) the paper's single shooting starts over from lambda0 with
+        the iterations left; the history then holds a restart entry (step 0).
         """
         settings, problem = self.settings, self.problem
         started = time.perf_counter()
@@ -246,21 +266,27 @@ class ImbalancedJacobianPlanner:
             motion = None if isinstance(problem.target, StateGoal) else self.end_point_map(lam).trajectory
             z = lifted.initial_point(lam, motion)
             first = lifted(z, jacobian=True)
+        restart = False
         if first is not None and first.finite:
             check_gram_rank(problem, lifted.condensed_jacobian(first), first.final_state)
-            status, z, _ = self._iterate(lifted, z, first, history, settings.max_iterations)
-            lam = z[: problem.parameter_size]
-            evaluation = self.end_point_map(lam)  # the sensitivities only if a step is needed
-            if not (evaluation.finite and np.linalg.norm(self.error(evaluation)) <= settings.tolerance):
-                evaluation = self.end_point_map(lam, jacobian=True)
+            status, z, _ = self._iterate(lifted, z, first, history, settings.max_iterations,
+                                         patience=LIFTED_PATIENCE)
+            if status is Status.CONVERGED:
+                lam = z[: problem.parameter_size]
+                evaluation = self.end_point_map(lam)  # the sensitivities only if a step is needed
+                if not (evaluation.finite and np.linalg.norm(self.error(evaluation)) <= settings.tolerance):
+                    evaluation = self.end_point_map(lam, jacobian=True)
+            else:  # the lifted iteration gave up: the paper's single shooting from lambda0
+                evaluation, restart = self.end_point_map(lam, jacobian=True), True
+                status = Status.CONVERGED if evaluation.finite else Status.DIVERGED
         else:  # single shooting (the paper's), or from lambda0 alone where the lifted map failed
             evaluation = self.end_point_map(lam, jacobian=True)
             status = Status.CONVERGED
             if evaluation.finite:
                 check_gram_rank(problem, evaluation.jacobian, evaluation.final_state)
         if status is Status.CONVERGED and evaluation.finite:
-            budget = settings.max_iterations - (len(history) - 1 if history else 0)
-            status, lam, evaluation = self._iterate(self.end_point_map, lam, evaluation, history, budget)
+            budget = settings.max_iterations - sum(1 for _, step in history if step > 0)
+            status, lam, evaluation = self._iterate(self.end_point_map, lam, evaluation, history, budget, restart)
         elif not evaluation.finite:
             status = Status.DIVERGED
         elapsed = time.perf_counter() - started
