@@ -246,6 +246,28 @@ class ImbalancedJacobianPlanner:
             alpha = min(2.0 * alpha, settings.max_step) if downhill else 0.5 * alpha
         return (Status.CONVERGED if norm <= settings.tolerance else Status.MAX_ITERATIONS), z, evaluation
 
+    def _lifted_phase(self, lam: np.ndarray, history):
+        """Multiple shooting from lambda0: (lambda, its single-shooting evaluation, restart) for
+        the finish, the evaluation at lambda0 with restart True where the lifted iteration gave
+        up, or None where the lifted map is not finite at its start."""
+        problem, lifted = self.problem, self.shooting_map
+        # nodes on the straight line to a goal state, else on lambda0's motion (a forward pass)
+        motion = None if isinstance(problem.target, StateGoal) else self.end_point_map(lam).trajectory
+        z = lifted.initial_point(lam, motion)
+        first = lifted(z, jacobian=True)
+        if not first.finite:
+            return None
+        check_gram_rank(problem, lifted.condensed_jacobian(first), first.final_state)
+        status, z, _ = self._iterate(lifted, z, first, history, self.settings.max_iterations,
+                                     patience=LIFTED_PATIENCE)
+        if status is not Status.CONVERGED:  # the paper's single shooting from lambda0 instead
+            return lam, self.end_point_map(lam, jacobian=True), True
+        lam = z[: problem.parameter_size]
+        evaluation = self.end_point_map(lam)  # the sensitivities only if a step is needed
+        if not (evaluation.finite and np.linalg.norm(self.error(evaluation)) <= self.settings.tolerance):
+            evaluation = self.end_point_map(lam, jacobian=True)
+        return lam, evaluation, False
+
     def solve(self) -> PlanResult:
         """Run the iteration; the result carries a status instead of raising on failure.
 
@@ -260,34 +282,17 @@ class ImbalancedJacobianPlanner:
         started = time.perf_counter()
         lam = np.array(problem.initial, dtype=float)
         history: list[tuple[float, float]] = []
-        lifted, first = self.shooting_map, None
-        if lifted is not None:
-            # nodes on the straight line to a goal state, else on lambda0's motion (a forward pass)
-            motion = None if isinstance(problem.target, StateGoal) else self.end_point_map(lam).trajectory
-            z = lifted.initial_point(lam, motion)
-            first = lifted(z, jacobian=True)
-        restart = False
-        if first is not None and first.finite:
-            check_gram_rank(problem, lifted.condensed_jacobian(first), first.final_state)
-            status, z, _ = self._iterate(lifted, z, first, history, settings.max_iterations,
-                                         patience=LIFTED_PATIENCE)
-            if status is Status.CONVERGED:
-                lam = z[: problem.parameter_size]
-                evaluation = self.end_point_map(lam)  # the sensitivities only if a step is needed
-                if not (evaluation.finite and np.linalg.norm(self.error(evaluation)) <= settings.tolerance):
-                    evaluation = self.end_point_map(lam, jacobian=True)
-            else:  # the lifted iteration gave up: the paper's single shooting from lambda0
-                evaluation, restart = self.end_point_map(lam, jacobian=True), True
-                status = Status.CONVERGED if evaluation.finite else Status.DIVERGED
-        else:  # single shooting (the paper's), or from lambda0 alone where the lifted map failed
-            evaluation = self.end_point_map(lam, jacobian=True)
-            status = Status.CONVERGED
+        phase = None if self.shooting_map is None else self._lifted_phase(lam, history)
+        if phase is None:  # single shooting (the paper's), or from lambda0 where the lifted map failed
+            evaluation, restart = self.end_point_map(lam, jacobian=True), False
             if evaluation.finite:
                 check_gram_rank(problem, evaluation.jacobian, evaluation.final_state)
-        if status is Status.CONVERGED and evaluation.finite:
+        else:
+            lam, evaluation, restart = phase
+        if evaluation.finite:
             budget = settings.max_iterations - sum(1 for _, step in history if step > 0)
             status, lam, evaluation = self._iterate(self.end_point_map, lam, evaluation, history, budget, restart)
-        elif not evaluation.finite:
+        else:
             status = Status.DIVERGED
         elapsed = time.perf_counter() - started
         norms = np.array([n for n, _ in history])
