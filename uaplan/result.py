@@ -7,13 +7,16 @@ import os
 import zipfile
 from dataclasses import dataclass, field
 from functools import cached_property
-from typing import NamedTuple
+from typing import TYPE_CHECKING, NamedTuple
 
 import numpy as np
 
 from .end_point_map import Trajectory
 from .errors import ResultFileError
 from .verification import Verification
+
+if TYPE_CHECKING:
+    from .problem import Problem
 
 
 class Status(enum.Enum):
@@ -84,7 +87,7 @@ class PlanResult:
     refinements: int = 0
     goal_labels: tuple[str, ...] = ()
     goal_error: np.ndarray = field(default_factory=lambda: np.zeros(0))
-    problem: object = field(default=None, repr=False, compare=False)
+    problem: "Problem | None" = field(default=None, repr=False, compare=False)
 
     # derived on the grid when first read (a model call per grid point, not part of the solve)
     @cached_property
