@@ -127,7 +127,7 @@ class ShootingMap:
         parts = [m(lam, jacobian=jacobian, x0=x0, state_sensitivity=jacobian and i > 0)
                  for i, (m, x0) in enumerate(zip(self.maps, nodes))]
         defects = np.concatenate([parts[i].final_state - nodes[i + 1] for i in range(S - 1)]) if S > 1 else np.zeros(0)
-        joined = Trajectory(
+        joined = parts[0] if S == 1 else Trajectory(  # single shooting: the one segment is the motion
             np.concatenate([parts[0].t] + [p.t[1:] for p in parts[1:]]),
             np.concatenate([parts[0].x] + [p.x[1:] for p in parts[1:]]),
             np.concatenate([parts[0].u] + [p.u[1:] for p in parts[1:]]),
