@@ -18,7 +18,8 @@ from .bases import BSplineBasis, ControlBasis, FourierBasis, LegendreBasis
 from .constraints import Bound, Penalty, smooth_plus
 from .control_system import ControlSystem
 from .end_point_map import EndPointMap, Trajectory
-from .errors import ModelError, TaskError, UaplanError
+from .errors import (ControllabilityError, ModelError, OutputError, ProblemError, ResultFileError, TaskError,
+                     UaplanError)
 from .planner import ImbalancedJacobianPlanner, Iteration, plan
 from .problem import Problem, SolverSettings
 from .playback import export_html, play
@@ -35,6 +36,7 @@ __all__ = [
     "BoundReport",
     "ControlBasis",
     "ControlSystem",
+    "ControllabilityError",
     "EndPointMap",
     "FourierBasis",
     "FrameGoal",
@@ -44,9 +46,12 @@ __all__ = [
     "Joint",
     "LegendreBasis",
     "ModelError",
+    "OutputError",
     "Penalty",
     "PlanResult",
     "Problem",
+    "ProblemError",
+    "ResultFileError",
     "Robot",
     "SavedResult",
     "SolverSettings",

@@ -1,0 +1,60 @@
+"""Fixed upper limits on every size a task file, a result file or a command line can set.
+
+They come from a fixed budget, not from the machine's free memory, so that a refusal is
+reproducible: about **1 GiB** of memory for the largest arrays of one plan and about **a minute**
+of wall time for its dense re-simulation.  Every limit is documented in ``docs/task_file.md``;
+a value outside its range is refused before any work (exit 2 on the command line).
+"""
+
+from __future__ import annotations
+
+#: Largest task file read [bytes].
+TASK_FILE_BYTES = 1 << 20
+#: Longest number expression (``-pi/2``) [characters] and most nodes in its syntax tree.
+EXPRESSION_LENGTH = 200
+EXPRESSION_NODES = 64
+#: Most entries of a list in a task file (``control.initial``, ``bounds``, ...).
+LIST_LENGTH = 10_000
+
+#: Horizon T [s]: below the minimum no robot moves measurably, above the maximum the dense
+#: re-simulation's samples (20 001 per second) exceed the memory budget.
+HORIZON = (1e-3, 100.0)
+#: Basis size per control: Fourier harmonics, Legendre degree, B-spline knots.
+HARMONICS = 100
+DEGREE = 200
+KNOTS = 200
+#: Most control parameters s (length of lambda).
+PARAMETERS = 1000
+#: Fixed integration steps on [0, T]: at most, and at least one per basis function (a coarser
+#: grid does not see the control, and the Gram matrix (9) of the grid is singular).
+STEPS = 100_000
+#: The basis table of the planning grid, steps x stages x functions, at most this many numbers
+#: (256 MiB).
+GRID_TABLE = 1 << 25
+#: Shooting segments.
+SEGMENTS = 64
+#: Iterations, grid refinements, bounds after expansion, initial guesses.
+ITERATIONS = 100_000
+REFINEMENTS = 10
+BOUNDS = 256
+RESTARTS = 1000
+#: Seed of the random initial guesses: 0 .. 2**32 - 1.
+SEED = 2**32 - 1
+#: Tolerance on ||e||: below the minimum the dense re-simulation (rtol 1e-11) cannot confirm a
+#: plan; above the maximum "the goal is reached" would not be true.
+TOLERANCE = (1e-10, 1e-2)
+#: Sharpness beta of p(x, beta), the regularization weight rho and the step factors.
+BETA = 1e6
+REGULARIZATION = 1e6
+MAX_STEP = 1.0
+
+#: The dense re-simulation: at most this many DOP853 steps and seconds; a plan that needs more
+#: is reported unverified (exit 1).
+RESIMULATION_STEPS = 1_000_000
+RESIMULATION_SECONDS = 60.0
+
+#: Result files: at most this size on disk, and this much once unpacked.
+RESULT_FILE_BYTES = 256 << 20
+RESULT_ARRAY_BYTES = 1 << 30
+#: Largest URDF read [bytes].
+URDF_FILE_BYTES = 64 << 20
