@@ -22,6 +22,8 @@ from typing import Sequence
 import numpy as np
 from scipy.special import expit
 
+from .errors import ProblemError, shorten
+
 #: What a bound may act on: a state component, a control, or an actuator torque.
 KINDS = ("state", "control", "torque")
 
@@ -46,14 +48,27 @@ class Bound:
     kind: str = "state"
 
     def __post_init__(self):
-        if self.kind not in KINDS:
-            raise ValueError(f"bound {self.label!r}: kind must be one of {', '.join(KINDS)}, got {self.kind!r}")
-        if math.isnan(self.lower) or math.isnan(self.upper):
-            raise ValueError(f"bound {self.label!r}: NaN limit")
+        if not isinstance(self.kind, str) or self.kind not in KINDS:
+            reason = f"must be one of {', '.join(KINDS)}"
+            raise ProblemError(f"bound {shorten(self.label)}: kind {reason}, got {shorten(self.kind)}", "kind",
+                               self.kind, reason)
+        if isinstance(self.index, bool) or not isinstance(self.index, (int, np.integer)) or self.index < 0:
+            raise ProblemError.of("index", self.index, f"bound {self.label!r}: must be an integer >= 0")
+        if not isinstance(self.label, str):
+            raise ProblemError.of("label", self.label, "must be a string")
+        for name, none in (("lower", -math.inf), ("upper", math.inf)):
+            value = getattr(self, name)
+            if value is None:  # no limit on that side
+                value = none
+            if isinstance(value, bool) or not isinstance(value, (int, float, np.integer, np.floating)):
+                raise ProblemError.of(name, value, f"bound {self.label!r}: must be a number (or None for no limit)")
+            if math.isnan(value):
+                raise ProblemError.of(name, value, f"bound {self.label!r}: NaN limit")
+            object.__setattr__(self, name, float(value))
         if not self.lower < self.upper:
-            raise ValueError(
-                f"bound {self.label!r}: lower must be < upper, got lower={self.lower}, upper={self.upper}"
-            )
+            raise ProblemError.of(
+                "lower", self.lower,
+                f"bound {self.label!r}: lower must be < upper, got lower={self.lower}, upper={self.upper}")
 
     def values(self, x: np.ndarray, u: np.ndarray | None, tau: np.ndarray | None = None) -> np.ndarray:
         """The bounded quantity along a motion: states x (K, 2n), controls u (K, m), torques tau."""

@@ -45,6 +45,10 @@ class Goal(abc.ABC):
     def labels(self) -> list[str]:
         """A name per row of e."""
 
+    def nominal_state(self) -> np.ndarray | None:
+        """The one state that reaches the goal, where there is one (a state goal), else None."""
+        return None
+
 
 class StateGoal(Goal):
     """The end point must be the state x_d (the paper's goal)."""
@@ -58,6 +62,9 @@ class StateGoal(Goal):
     def dim(self) -> int:
         return self.state.size
 
+    def nominal_state(self) -> np.ndarray:
+        return self.state
+
     def error(self, x: np.ndarray) -> np.ndarray:
         return np.asarray(x, float) - self.state
 
@@ -67,6 +74,17 @@ class StateGoal(Goal):
     @property
     def labels(self) -> list[str]:
         return list(self.robot.state_labels)
+
+
+def _vector(name: str, value) -> np.ndarray:
+    """Three finite numbers [m], or ModelError naming the argument."""
+    try:
+        v = np.array(value, dtype=float)
+    except (TypeError, ValueError):
+        v = np.zeros(0)
+    if v.shape != (3,) or not np.all(np.isfinite(v)):
+        raise ModelError.of(name, value, "must be three finite numbers [x, y, z] [m]")
+    return v
 
 
 class FrameGoal(Goal):
@@ -83,12 +101,18 @@ class FrameGoal(Goal):
 
     def __init__(self, robot: Robot, frame: str, position: npt.ArrayLike, point: npt.ArrayLike = (0.0, 0.0, 0.0),
                  axes: str = AXES, rest: Sequence[str] = ()):
+        if not isinstance(robot, Robot):
+            raise ModelError.of("robot", robot, "must be a uaplan.Robot")
         model = robot.model
+        if not isinstance(frame, str):
+            raise ModelError.of("frame", frame, "must be the name of a frame (a URDF link or joint)")
         if not model.existFrame(frame):
             names = sorted({f.name for f in model.frames if f.name != "universe"})
             raise ModelError(f"{robot.source}: no frame {frame!r} (frames: {', '.join(names)})", "frame", frame)
         if not isinstance(axes, str) or not axes or any(a not in AXES for a in axes) or len(set(axes)) != len(axes):
             raise ModelError(f"axes must be distinct world axes among x, y, z (e.g. 'xz'), got {axes!r}", "axes", axes)
+        if isinstance(rest, str):
+            rest = [rest]
         for i, name in enumerate(rest):
             if name not in robot.joint_names:
                 raise ModelError(f"{robot.source}: joint {name!r} to be at rest is not in the model "
@@ -96,8 +120,8 @@ class FrameGoal(Goal):
         self.robot = robot
         self.frame = frame
         self.frame_id = model.getFrameId(frame)
-        self.position = np.array(position, dtype=float).reshape(3)
-        self.point = np.array(point, dtype=float).reshape(3)
+        self.position = _vector("position", position)
+        self.point = _vector("point", point)
         self.axes = axes
         self._rows = [AXES.index(a) for a in axes]
         self.rest = tuple(rest)

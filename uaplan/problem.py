@@ -8,7 +8,7 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass, field, replace
-from typing import Sequence
+from typing import Mapping, Sequence
 
 import numpy as np
 import numpy.typing as npt
@@ -17,7 +17,8 @@ from .bases import ControlBasis
 from .constraints import Bound, Penalty
 from .control_system import ControlSystem
 from .end_point_map import EndPointMap
-from .errors import TaskError
+from . import limits
+from .errors import ProblemError
 from .goals import Goal, StateGoal
 from .integrators import INTEGRATORS
 from .kernel import KERNELS, compiled_available
@@ -65,39 +66,40 @@ class SolverSettings:
     refinements: int = 3
 
     def __post_init__(self):
-        def positive(name, integer=False):
+        def number(name, low, high, integer=False):
             value = getattr(self, name)
             if integer:
-                ok = isinstance(value, (int, np.integer)) and not isinstance(value, bool) and value > 0
-                what = "a positive integer"
+                ok = isinstance(value, (int, np.integer)) and not isinstance(value, bool) and low <= value <= high
+                what = "an integer"
             else:
-                ok = (
-                    isinstance(value, (int, float, np.floating, np.integer))
-                    and not isinstance(value, bool)
-                    and math.isfinite(value)
-                    and value > 0
-                )
-                what = "a positive number"
+                ok = (isinstance(value, (int, float, np.floating, np.integer)) and not isinstance(value, bool)
+                      and math.isfinite(value) and low <= value <= high)
+                what = "a number"
             if not ok:
-                raise TaskError(f"solver.{name}", value, f"must be {what}")
+                interval = f"[{low:g}, {high:g}]" if low > 0 or integer else f"(0, {high:g}]"
+                raise ProblemError.of(name, value, f"must be {what} in {interval}")
 
-        for name in ("gamma", "tolerance", "beta", "regularization", "max_step", "penalty_target"):
-            positive(name)
-        for name in ("max_iterations", "steps", "segments"):
-            positive(name, integer=True)
-        r = self.refinements
-        if isinstance(r, bool) or not isinstance(r, (int, np.integer)) or r < 0:
-            raise TaskError("solver.refinements", r, "must be an integer >= 0")
+        tiny = 5e-324  # the positive numbers: > 0
+        number("gamma", tiny, limits.MAX_STEP)
+        number("tolerance", *limits.TOLERANCE)
+        number("beta", tiny, limits.BETA)
+        number("regularization", tiny, limits.REGULARIZATION)
+        number("max_step", tiny, limits.MAX_STEP)
+        number("penalty_target", tiny, 1.0 - 1e-12)
+        number("max_iterations", 1, limits.ITERATIONS, integer=True)
+        number("steps", 1, limits.STEPS, integer=True)
+        number("segments", 1, limits.SEGMENTS, integer=True)
+        number("refinements", 0, limits.REFINEMENTS, integer=True)
         if self.gamma > self.max_step:
-            raise TaskError("solver.gamma", self.gamma, f"must not exceed solver.max_step = {self.max_step}")
-        if self.penalty_target >= 1:
-            raise TaskError("solver.penalty_target", self.penalty_target, "must be in (0, 1)")
-        if self.kernel not in KERNELS:
-            raise TaskError("solver.kernel", self.kernel, f"must be one of {', '.join(KERNELS)}")
+            raise ProblemError.of("gamma", self.gamma, f"must not exceed max_step = {self.max_step}")
+        if self.segments > self.steps:
+            raise ProblemError.of("segments", self.segments, f"must not exceed steps = {self.steps} (a step each)")
+        for name, choices in (("kernel", KERNELS), ("integrator", INTEGRATORS)):
+            value = getattr(self, name)
+            if not isinstance(value, str) or value not in choices:
+                raise ProblemError.of(name, value, f"must be one of {', '.join(choices)}")
         if self.kernel == "compiled" and not compiled_available():
-            raise TaskError("solver.kernel", self.kernel, "the compiled kernel was not built with this install")
-        if self.integrator not in INTEGRATORS:
-            raise TaskError("solver.integrator", self.integrator, f"must be one of {', '.join(INTEGRATORS)}")
+            raise ProblemError.of("kernel", self.kernel, "the compiled kernel was not built with this install")
 
     def replace(self, **changes) -> "SolverSettings":
         """A copy with some settings changed."""
@@ -132,48 +134,88 @@ class Problem:
     settings: SolverSettings = field(default_factory=SolverSettings)
 
     def __post_init__(self):
+        if not isinstance(self.robot, Robot):
+            raise ProblemError.of("robot", self.robot, "must be a uaplan.Robot, e.g. Robot.from_urdf(path, passive=[...])")
+        if not isinstance(self.basis, ControlBasis):
+            raise ProblemError.of("basis", self.basis, "must be a control basis such as "
+                                                       "FourierBasis(harmonics=4, horizon=2.0)")
+        if isinstance(self.settings, Mapping):
+            unknown = sorted(set(self.settings) - set(SolverSettings.__dataclass_fields__))
+            if unknown:
+                raise ProblemError.of(f"settings.{unknown[0]}", self.settings[unknown[0]],
+                                      f"unknown setting (valid: {', '.join(SolverSettings.__dataclass_fields__)})")
+            try:
+                self.settings = SolverSettings(**self.settings)
+            except ProblemError as e:
+                raise ProblemError.of(f"settings.{e.argument}", e.value, e.reason) from None
+        if not isinstance(self.settings, SolverSettings):
+            raise ProblemError.of("settings", self.settings, "must be a SolverSettings (or a mapping of its fields)")
         n = self.robot.state_dim
         self.start = self._state("start", self.start, n)
         if isinstance(self.goal, Goal):
             self.target = self.goal
             goal_robot = getattr(self.goal, "robot", self.robot)
             if goal_robot.state_dim != n or goal_robot.joint_names != self.robot.joint_names:
-                raise TaskError("goal", self.goal, f"is defined on another robot ({goal_robot!r}, not {self.robot!r})")
+                raise ProblemError.of("goal", self.goal,
+                                      f"is defined on another robot ({goal_robot!r}, not {self.robot!r})")
         else:
             self.goal = self._state("goal", self.goal, n)
             self.target = StateGoal(self.robot, self.goal)
-        goal_state = self.goal if isinstance(self.target, StateGoal) else None
+        goal_state = self.target.nominal_state()
+        if self.bounds is None:
+            self.bounds = ()
+        if isinstance(self.bounds, Bound) or not isinstance(self.bounds, Sequence):
+            raise ProblemError.of("bounds", self.bounds, "must be a list of Bound")
         self.bounds = tuple(self.bounds)
+        if len(self.bounds) > limits.BOUNDS:
+            raise ProblemError.of("bounds", f"<{len(self.bounds)} bounds>", f"more than the limit of {limits.BOUNDS}")
         for i, b in enumerate(self.bounds):
+            if not isinstance(b, Bound):
+                raise ProblemError.of(f"bounds[{i}]", b, "must be a Bound")
             size = n if b.kind == "state" else self.robot.m
             if not 0 <= b.index < size:
                 what = "state index" if b.kind == "state" else f"{b.kind} bound: active joint index"
-                raise TaskError(f"bounds[{i}]", b, f"{what} must be in [0, {size})")
+                raise ProblemError.of(f"bounds[{i}]", b, f"{what} must be in [0, {size})")
             if b.kind != "state":
                 continue  # u and tau depend on lambda: held or not is the planner's to find
             for which, x in (("start", self.start), ("goal", goal_state)):
                 if x is None:
                     continue
                 if not b.lower < x[b.index] < b.upper:
-                    raise TaskError(
+                    raise ProblemError.of(
                         f"bounds[{i}]",
                         {"state": b.label or b.index, "lower": b.lower, "upper": b.upper},
                         f"the {which} value {b.label or b.index} = {x[b.index]:g} is not strictly inside the bound",
                     )
         s = self.basis.parameter_size(self.robot.m)
+        if s > limits.PARAMETERS:
+            raise ProblemError.of("basis", self.basis, f"gives {s} control parameters, more than the limit of "
+                                                       f"{limits.PARAMETERS}")
+        steps, functions = self.settings.steps, self.basis.n_functions
+        if steps < functions:
+            raise ProblemError.of("settings.steps", steps, f"must be at least the {functions} basis functions of "
+                                                           f"{self.basis!r}: a coarser grid does not see the control")
+        table = steps * INTEGRATORS[self.settings.integrator].stages * functions
+        if table > limits.GRID_TABLE:
+            raise ProblemError.of("settings.steps", steps,
+                                  f"with {functions} basis functions and the {self.settings.integrator} scheme needs "
+                                  f"a table of {table} numbers, more than the limit of {limits.GRID_TABLE}")
         if self.initial is None:
             lam = np.tile(self.basis.constant(), self.robot.m)
         else:
-            lam = np.array(self.initial, dtype=float).ravel()
+            try:
+                lam = np.array(self.initial, dtype=float).ravel()
+            except (TypeError, ValueError):
+                raise ProblemError.of("initial", self.initial, f"must be {s} numbers") from None
             if lam.shape != (s,):
-                raise TaskError(
-                    "control.initial",
-                    [float(v) for v in lam],
+                raise ProblemError.of(
+                    "initial",
+                    lam.tolist(),
                     f"must have {s} entries ({self.basis.n_functions} per active joint x {self.robot.m} "
                     f"active joint(s)), got {lam.size}",
                 )
             if not np.all(np.isfinite(lam)):
-                raise TaskError("control.initial", list(lam), "must be finite numbers")
+                raise ProblemError.of("initial", self.initial, "must be finite numbers")
         lam.setflags(write=False)
         self.initial = lam
         self.system = ControlSystem(self.robot)
@@ -182,11 +224,47 @@ class Problem:
 
     @staticmethod
     def _state(name: str, value, n: int) -> np.ndarray:
-        x = np.array(value, dtype=float).ravel()
+        try:
+            x = np.array(value, dtype=float).ravel()
+        except (TypeError, ValueError):
+            x = np.zeros(0)
         if x.shape != (n,) or not np.all(np.isfinite(x)):
-            raise TaskError(name, value, f"must be {n} finite numbers (the state (q_a, dq_a, q_b, dq_b))")
+            raise ProblemError.of(name, value, f"must be {n} finite numbers (the state (q_a, dq_a, q_b, dq_b))")
         x.setflags(write=False)
         return x
+
+    def fingerprint(self) -> str:
+        """A SHA-256 of what the problem is - the robot's model (joints, passive mask, placements,
+        inertias, friction, gravity), start, goal, basis and horizon, bounds - but not the solver
+        settings or lambda0: a result file records it, and ``uaplan plot`` and ``play`` refuse a
+        result whose fingerprint is not their task's."""
+        import hashlib
+
+        digest = hashlib.sha256()
+
+        def add(*items) -> None:
+            for item in items:
+                if isinstance(item, str):
+                    digest.update(item.encode("utf-8") + b"\0")
+                else:
+                    digest.update(np.ascontiguousarray(item, dtype=float).tobytes())
+
+        model = self.robot.model
+        for joint in self.robot.joints:
+            j = model.getJointId(joint.name)
+            inertia = model.inertias[j]
+            add(joint.name, joint.kind, "passive" if joint.passive else "active", model.joints[j].shortname(),
+                model.jointPlacements[j].homogeneous, [inertia.mass], inertia.lever, inertia.inertia,
+                [model.parents[j], self.robot.damping[joint.idx_v]])
+            axis = getattr(model.joints[j].extract(), "axis", None)  # the *Unaligned joints
+            if axis is not None:
+                add(axis)
+        add(self.robot.gravity, self.start, repr(self.target), repr(self.basis))
+        if self.target.nominal_state() is not None:
+            add(self.target.nominal_state())
+        for b in self.bounds:
+            add(b.kind, b.label, [b.index, b.lower, b.upper])
+        return digest.hexdigest()
 
     @property
     def horizon(self) -> float:

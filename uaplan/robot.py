@@ -11,7 +11,11 @@ velocities, passive positions, passive velocities, each group in model order.
 
 from __future__ import annotations
 
+import contextlib
 import os
+import stat
+import sys
+import tempfile
 from dataclasses import dataclass
 from typing import Mapping, Sequence
 
@@ -19,6 +23,7 @@ import numpy as np
 import numpy.typing as npt
 import pinocchio as pin
 
+from . import limits
 from .errors import ModelError
 
 EXAMPLE_ROBOT_DATA_PREFIX = "example-robot-data:"
@@ -78,18 +83,56 @@ def resolve_urdf(urdf: str) -> str:
             return loader().df_path
         except Exception as e:
             raise ModelError(f"example-robot-data could not load {name!r}: {e}") from e
-    if not os.path.isfile(urdf):
-        raise ModelError(f"URDF file {urdf!r} does not exist")
+    try:
+        info = os.stat(urdf)
+    except FileNotFoundError:
+        raise ModelError(f"URDF file {urdf!r} does not exist") from None
+    except OSError as e:
+        raise ModelError(f"URDF file {urdf!r} cannot be read: {e.strerror}") from None
+    if not stat.S_ISREG(info.st_mode):
+        kind = "a directory" if stat.S_ISDIR(info.st_mode) else "not a regular file"
+        raise ModelError(f"URDF {urdf!r} is {kind}")
+    if info.st_size > limits.URDF_FILE_BYTES:
+        raise ModelError(f"URDF {urdf!r} has {info.st_size} bytes, more than the limit of {limits.URDF_FILE_BYTES}")
     return urdf
+
+
+@contextlib.contextmanager
+def captured_stderr():
+    """Collect what C++ code writes to file descriptor 2 (urdfdom prints its parse errors there)
+    into the yielded list, instead of the terminal."""
+    lines: list[str] = []
+    sys.stderr.flush()
+    saved = os.dup(2)
+    with tempfile.TemporaryFile() as capture:
+        os.dup2(capture.fileno(), 2)
+        try:
+            yield lines
+        finally:
+            os.dup2(saved, 2)
+            os.close(saved)
+            capture.seek(0)
+            text = capture.read(1 << 16).decode("utf-8", "replace")
+            lines.extend(line.strip() for line in text.splitlines() if line.strip())
 
 
 def load_model(urdf: str) -> "pin.Model":
     """Pinocchio's model of a URDF given as a file path or as ``example-robot-data:NAME``."""
     path = resolve_urdf(urdf)
-    try:
-        return pin.buildModelFromUrdf(path)
-    except Exception as e:
-        raise ModelError(f"URDF {urdf!r} could not be parsed by Pinocchio: {e}") from e
+    failure = None
+    with captured_stderr() as printed:
+        try:
+            model = pin.buildModelFromUrdf(path)
+        except Exception as e:
+            failure = e
+    if failure is not None:
+        detail = "; ".join(printed[:2]) or str(failure)
+        raise ModelError(f"URDF {urdf!r} could not be parsed by Pinocchio: {shorten_text(detail)}") from failure
+    return model
+
+
+def shorten_text(text: str, length: int = 300) -> str:
+    return text if len(text) <= length else text[: length - 3] + "..."
 
 
 class Robot:
@@ -112,22 +155,29 @@ class Robot:
         gravity: npt.ArrayLike | None = None,
         source: str = "<model>",
     ):
+        if not isinstance(model, pin.Model):
+            raise ModelError.of("model", model, "must be a pinocchio.Model (or use Robot.from_urdf(path, passive))")
         self.model = model.copy()
         self.source = source
         names = [self.model.names[j] for j in range(1, self.model.njoints)]
         if len(names) < 2:
             raise ModelError(f"{source}: a robot needs at least two joints, found {names}")
+        if isinstance(passive, str):
+            passive = [passive]  # one joint's name, not its letters
+        if not isinstance(passive, (list, tuple)) or not all(isinstance(p, str) for p in passive):
+            raise ModelError.of("passive", passive, "must be a list of joint names")
         passive = list(passive)
         for i, p in enumerate(passive):
             if p not in names:
                 raise ModelError(f"{source}: passive joint {p!r} not in the model (joints: {', '.join(names)})",
                                  f"passive[{i}]", p)
         if not passive:
-            raise ModelError(f"{source}: the passive list names no joint (joints: {', '.join(names)})")
+            raise ModelError(f"{source}: the passive list names no joint (joints: {', '.join(names)})",
+                             "passive", passive)
         if len(set(passive)) == len(names):
             raise ModelError(
                 f"{source}: the passive list names every joint ({', '.join(names)}); "
-                "at least one must be actuated"
+                "at least one must be actuated", "passive", passive
             )
         joints = []
         for j in range(1, self.model.njoints):
@@ -136,24 +186,46 @@ class Robot:
             if kind is None:
                 raise ModelError(
                     f"{source}: joint {names[j - 1]!r} is a {jm.shortname()} "
-                    "(nq={jm.nq}, nv={jm.nv}); only revolute, prismatic and continuous joints are supported"
+                    f"(nq={jm.nq}, nv={jm.nv}); only revolute, prismatic and continuous joints are supported"
                 )
             joints.append(Joint(names[j - 1], kind, jm.idx_q, jm.idx_v, names[j - 1] in passive))
         self.joints: tuple[Joint, ...] = tuple(joints)
+        for j in range(1, self.model.njoints):
+            inertia = self.model.inertias[j]
+            if not (np.isfinite(inertia.mass) and inertia.mass >= 0):
+                raise ModelError(f"{source}: the link after joint {names[j - 1]!r} has mass {inertia.mass:g}; "
+                                 "a mass must be >= 0")
+            eig = np.linalg.eigvalsh(0.5 * (inertia.inertia + inertia.inertia.T))
+            if not (np.all(np.isfinite(eig)) and eig.min() >= -1e-12 * max(1.0, abs(eig).max())):
+                raise ModelError(f"{source}: the link after joint {names[j - 1]!r} has an inertia tensor that is not "
+                                 f"positive semi-definite (eigenvalues {', '.join(f'{v:.3g}' for v in eig)})")
 
+        if friction is not None and not isinstance(friction, Mapping):
+            raise ModelError.of("friction", friction, "must map joint names to viscous coefficients")
         if friction:
             for name, value in friction.items():
                 if name not in names:
                     raise ModelError(
                         f"{source}: friction names joint {name!r}, not in the model (joints: {', '.join(names)})",
                         f"friction.{name}", value)
+                if isinstance(value, bool) or not isinstance(value, (int, float, np.integer, np.floating)):
+                    raise ModelError(f"{source}: friction of {name!r} must be a number >= 0, got {value!r}",
+                                     f"friction.{name}", value)
                 value = float(value)
                 if not np.isfinite(value) or value < 0:
                     raise ModelError(f"{source}: friction of {name!r} must be >= 0, got {value}",
                                      f"friction.{name}", value)
                 self.model.damping[self.joint(name).idx_v] = value
+        for joint in self.joints:
+            damping = float(self.model.damping[joint.idx_v])
+            if not (np.isfinite(damping) and damping >= 0):
+                raise ModelError(f"{source}: joint {joint.name!r} has <dynamics damping=\"{damping:g}\"> in the URDF; "
+                                 "viscous friction must be >= 0 (robot.friction overrides it)")
         if gravity is not None:
-            g = np.asarray(gravity, dtype=float)
+            try:
+                g = np.asarray(gravity, dtype=float)
+            except (TypeError, ValueError):
+                g = np.zeros(0)
             if g.shape != (3,) or not np.all(np.isfinite(g)):
                 raise ModelError(f"{source}: gravity must be three finite numbers, got {gravity!r}", "gravity", gravity)
             self.model.gravity.linear = g
@@ -195,12 +267,15 @@ class Robot:
     @classmethod
     def from_urdf(
         cls,
-        urdf: str,
+        urdf: "str | os.PathLike[str]",
         passive: Sequence[str],
         friction: Mapping[str, float] | None = None,
         gravity: npt.ArrayLike | None = None,
     ) -> "Robot":
         """Load a URDF file (or ``example-robot-data:NAME``) with its passive joints."""
+        if not isinstance(urdf, (str, os.PathLike)):
+            raise ModelError.of("urdf", urdf, f"must be a URDF file path or {EXAMPLE_ROBOT_DATA_PREFIX}NAME")
+        urdf = os.fspath(urdf)
         return cls(load_model(urdf), passive, friction=friction, gravity=gravity, source=urdf)
 
     def joint(self, name: str) -> Joint:

@@ -19,8 +19,11 @@ import numpy as np
 
 from .bases import BASES, ControlBasis, FourierBasis
 from .constraints import Bound
-from .errors import MISSING, ModelError, TaskError
+from . import limits
+from .errors import MISSING, ModelError, ProblemError, TaskError, shorten
 from .goals import FrameGoal
+from .integrators import INTEGRATORS
+from .kernel import KERNELS
 from .problem import Problem, SolverSettings
 from .robot import EXAMPLE_ROBOT_DATA_PREFIX, Robot, load_model
 
@@ -51,23 +54,51 @@ def _evaluate(node: ast.AST) -> float:
     if isinstance(node, ast.Name) and node.id == "pi":
         return math.pi
     if isinstance(node, ast.BinOp) and type(node.op) in _OPERATORS:
-        return _OPERATORS[type(node.op)](_evaluate(node.left), _evaluate(node.right))
+        left, right = _evaluate(node.left), _evaluate(node.right)
+        if isinstance(node.op, ast.Pow) and left < 0 and not float(right).is_integer():
+            raise ValueError("a negative number to a fractional power is not real")
+        return _OPERATORS[type(node.op)](left, right)
     if isinstance(node, ast.UnaryOp) and type(node.op) in _OPERATORS:
         return _OPERATORS[type(node.op)](_evaluate(node.operand))
     raise ValueError("not a number or pi expression")
+
+
+def _expression(text: str, key: str) -> float:
+    """The value of a pi expression, refused past the documented length and size."""
+    if len(text) > limits.EXPRESSION_LENGTH:
+        raise TaskError(key, text, f"is longer than {limits.EXPRESSION_LENGTH} characters; "
+                                   "write a number or a short expression in pi such as -pi/2")
+    try:
+        tree = ast.parse(text.strip(), mode="eval").body
+    except (SyntaxError, ValueError, MemoryError, RecursionError):
+        raise TaskError(key, text, "must be a number or an expression in pi such as -pi/2") from None
+    if sum(1 for _ in ast.walk(tree)) > limits.EXPRESSION_NODES:
+        raise TaskError(key, text, f"has more than {limits.EXPRESSION_NODES} terms; write a number or a short "
+                                   "expression in pi such as -pi/2")
+    try:
+        return _evaluate(tree)
+    except OverflowError:
+        raise TaskError(key, text, "overflows: its value is too large for a floating-point number") from None
+    except ZeroDivisionError:
+        raise TaskError(key, text, "divides by zero") from None
+    except ValueError as e:
+        reason = str(e) if "real" in str(e) else "must be a number or an expression in pi such as -pi/2"
+        raise TaskError(key, text, reason) from None
 
 
 def parse_number(value: Any, key: str) -> float:
     """A finite float from a YAML number or a string such as ``-pi/2`` or ``1e-6``."""
     if isinstance(value, bool):
         raise TaskError(key, value, "must be a number, not a boolean")
-    if isinstance(value, (int, float)):
-        number = float(value)
-    elif isinstance(value, str):
+    if isinstance(value, int):
         try:
-            number = _evaluate(ast.parse(value.strip(), mode="eval").body)
-        except (SyntaxError, ValueError, ZeroDivisionError, OverflowError, TypeError):
-            raise TaskError(key, value, "must be a number or an expression in pi such as -pi/2") from None
+            number = float(value)
+        except OverflowError:
+            raise TaskError(key, value, "is too large for a floating-point number") from None
+    elif isinstance(value, float):
+        number = value
+    elif isinstance(value, str):
+        number = _expression(value, key)
     else:
         raise TaskError(key, value, "must be a number")
     if not math.isfinite(number):
@@ -75,16 +106,32 @@ def parse_number(value: Any, key: str) -> float:
     return number
 
 
+def _name(value: Any, key: str, choices, what: str | None = None) -> str:
+    """One of the names ``choices`` (a list, a number or a mapping is refused as such)."""
+    if not isinstance(value, str) or value not in choices:
+        close = difflib.get_close_matches(value, list(choices), n=1) if isinstance(value, str) else []
+        hint = f"; did you mean {close[0]!r}?" if close else ""
+        reason = f"must be one of {', '.join(choices)}" if what is None else f"{what} (available: {', '.join(choices)})"
+        raise TaskError(key, value, reason + hint)
+    return value
+
+
+def _list(value: Any, key: str, what: str) -> list:
+    if not isinstance(value, list):
+        raise TaskError(key, value, f"must be a list of {what}")
+    if len(value) > limits.LIST_LENGTH:
+        raise TaskError(key, f"<a list of {len(value)} entries>", f"has more than {limits.LIST_LENGTH} entries")
+    return value
+
+
 def _positive(value: Any, key: str, integer: bool = False) -> float | int:
+    """A positive number (or integer) as written; its range is checked where it is used."""
     if integer:
-        if isinstance(value, bool) or not isinstance(value, int):
-            if isinstance(value, float) and value.is_integer():
-                value = int(value)
-            else:
-                raise TaskError(key, value, "must be a positive integer")
-        if value <= 0:
+        if isinstance(value, float) and value.is_integer():
+            value = int(value)
+        if isinstance(value, bool) or not isinstance(value, int) or value <= 0:
             raise TaskError(key, value, "must be a positive integer")
-        return int(value)
+        return value
     number = parse_number(value, key)
     if number <= 0:
         raise TaskError(key, value, "must be > 0")
@@ -125,24 +172,82 @@ class Task:
     urdf: str
 
 
-def load_task(path: str | os.PathLike) -> Task:
-    """Read and validate a YAML task file."""
+def _yaml_loader():
+    """PyYAML's safe loader that refuses a key given twice in one mapping (PyYAML keeps the last)."""
     import yaml
 
-    path = os.fspath(path)
+    class Loader(yaml.SafeLoader):
+        def construct_mapping(self, node, deep=False):
+            seen = {}
+            for key_node, _ in node.value:
+                key = self.construct_object(key_node, deep=True)
+                try:
+                    duplicate = key in seen
+                except TypeError:  # an unhashable key: PyYAML's own error follows
+                    break
+                if duplicate:
+                    raise yaml.constructor.ConstructorError(
+                        "while constructing a mapping", node.start_mark,
+                        f"found the key {shorten(key)} twice (first {seen[key]})", key_node.start_mark)
+                seen[key] = str(key_node.start_mark).strip()
+            return super().construct_mapping(node, deep=deep)
+
+    return Loader
+
+
+def read_yaml(path: str, what: str = "task file", limit: int = limits.TASK_FILE_BYTES) -> Any:
+    """The parsed YAML of a regular file of at most ``limit`` bytes; TaskError with key ``<file>``."""
+    import stat
+
+    import yaml
+
     try:
-        with open(path, encoding="utf-8") as f:
-            data = yaml.safe_load(f)
+        info = os.stat(path)
     except FileNotFoundError:
-        raise TaskError("<file>", path, "task file does not exist") from None
+        raise TaskError("<file>", path, f"{what} does not exist") from None
+    except OSError as e:
+        raise TaskError("<file>", path, f"{what} cannot be read: {e.strerror}") from None
+    if not stat.S_ISREG(info.st_mode):
+        kind = "a directory" if stat.S_ISDIR(info.st_mode) else "not a regular file"
+        raise TaskError("<file>", path, f"{what} is {kind}")
+    if info.st_size > limit:
+        raise TaskError("<file>", path, f"{what} has {info.st_size} bytes, more than the limit of {limit}")
+    try:
+        with open(path, "rb") as f:
+            text = f.read(limit + 1).decode("utf-8")
+        data = yaml.load(text, Loader=_yaml_loader())
     except yaml.YAMLError as e:
-        raise TaskError("<file>", path, f"is not valid YAML: {e}") from e
-    except (OSError, UnicodeDecodeError) as e:
-        raise TaskError("<file>", path, f"cannot be read: {e}") from e
+        raise TaskError("<file>", path, "is not valid YAML: "
+                        + shorten_text(str(e).replace('"<unicode string>"', repr(path)))) from None
+    except UnicodeDecodeError:
+        raise TaskError("<file>", path, f"{what} is not UTF-8 text") from None
+    except OSError as e:
+        raise TaskError("<file>", path, f"{what} cannot be read: {e.strerror}") from None
+    except RecursionError:
+        raise TaskError("<file>", path, "is nested too deeply") from None
+    except (ValueError, OverflowError, MemoryError) as e:  # e.g. an integer of more than 4300 digits
+        raise TaskError("<file>", path, f"holds a value YAML cannot read: {shorten_text(str(e))}") from None
+    if data is None:
+        raise TaskError("<file>", path, f"{what} is empty")
+    return data
+
+
+def shorten_text(text: str, length: int = 300) -> str:
+    return text if len(text) <= length else text[: length - 3] + "..."
+
+
+def load_task(path: str | os.PathLike) -> Task:
+    """Read and validate a YAML task file."""
+    if not isinstance(path, (str, os.PathLike)):
+        raise ProblemError.of("path", path, "must be the path of a task file")
+    path = os.fspath(path)
+    data = read_yaml(path)
     try:
         return task_from_mapping(data, base_dir=os.path.dirname(os.path.abspath(path)), path=path)
     except TaskError as e:
         raise e.in_file(path) from e.__cause__
+    except RecursionError:
+        raise TaskError("<file>", path, "is nested too deeply").in_file(path) from None
 
 
 def task_from_mapping(data: Any, base_dir: str = ".", path: str | None = None) -> Task:
@@ -151,7 +256,7 @@ def task_from_mapping(data: Any, base_dir: str = ".", path: str | None = None) -
 
     robot_spec = _mapping(_required(data, "robot", "robot"), "robot", ROBOT_KEYS)
     urdf = _required(robot_spec, "urdf", "robot.urdf")
-    if not isinstance(urdf, str) or not urdf:
+    if not isinstance(urdf, str) or not urdf.strip() or "\0" in urdf:
         raise TaskError("robot.urdf", urdf, f"must be a file path or {EXAMPLE_ROBOT_DATA_PREFIX}NAME")
     if not urdf.startswith(EXAMPLE_ROBOT_DATA_PREFIX) and not os.path.isabs(urdf):
         urdf = os.path.normpath(os.path.join(base_dir, urdf))
@@ -165,6 +270,8 @@ def task_from_mapping(data: Any, base_dir: str = ".", path: str | None = None) -
         friction_spec = _mapping(robot_spec["friction"], "robot.friction")
         friction = {}
         for name, value in friction_spec.items():
+            if not isinstance(name, str):
+                raise TaskError("robot.friction", name, "must map joint names to coefficients")
             friction[name] = parse_number(value, f"robot.friction.{name}")
     gravity = None
     if robot_spec.get("gravity") is not None:
@@ -176,18 +283,38 @@ def task_from_mapping(data: Any, base_dir: str = ".", path: str | None = None) -
     robot = _load_robot(urdf, passive, friction, gravity)
 
     horizon = _positive(_required(data, "horizon", "horizon"), "horizon")
+    low, high = limits.HORIZON
+    if not low <= horizon <= high:
+        raise TaskError("horizon", data["horizon"], f"must be in [{low:g}, {high:g}] s")
 
     start = _state(robot, _required(data, "start", "start"), "start")
     goal = _goal(robot, _required(data, "goal", "goal"))
 
     settings = _settings(data.get("solver"))
-    bounds = _bounds(robot, data.get("bounds"))
+    bounds, origins = _bounds(robot, data.get("bounds"))
     basis, initial = _control(robot, _required(data, "control", "control"), horizon)
     try:
         problem = Problem(robot, start, goal, basis, bounds, initial, settings)
-    except ModelError as e:
-        raise TaskError("robot.passive", passive, str(e)) from e
+    except ProblemError as e:
+        raise _problem_task_error(e, origins, passive) from e
     return Task(problem, path, urdf)
+
+
+def _problem_task_error(error: ProblemError, origins: list[int], passive: list[str]) -> TaskError:
+    """A :class:`ProblemError` of the Problem at the task key of the argument it names."""
+    argument = error.argument or ""
+    if argument.startswith("bounds[") and "]" in argument:
+        index = int(argument[len("bounds["): argument.index("]")])
+        key = f"bounds[{origins[index]}]" + argument[argument.index("]") + 1:]
+    elif argument.startswith("settings."):
+        key = "solver." + argument[len("settings."):]
+    elif argument == "initial":
+        key = "control.initial"
+    elif argument in ("start", "goal"):
+        key = argument
+    else:  # the robot's inertia at the start: a matter of the passive joints
+        return TaskError("robot.passive", passive, str(error))
+    return TaskError(key, error.value, error.reason)
 
 
 def _load_robot(urdf, passive, friction, gravity) -> Robot:
@@ -198,15 +325,15 @@ def _load_robot(urdf, passive, friction, gravity) -> Robot:
     try:
         return Robot(model, passive, friction=friction, gravity=gravity, source=urdf)
     except ModelError as e:
-        raise _task_error(e, "robot", "robot.passive", passive) from e
+        raise _task_error(e, "robot", "robot.urdf", urdf) from e
 
 
 def _task_error(error: ModelError, section: str, key: str, value: Any) -> TaskError:
     """A :class:`ModelError` as a TaskError at the task key of the argument it names (the
     ``passive[1]`` of Robot is ``robot.passive[1]``), else at ``key`` with ``value``."""
     if error.argument is None:
-        return TaskError(key, value, str(error))
-    return TaskError(f"{section}.{error.argument}", error.value, str(error))
+        return TaskError(key, value, error.reason)
+    return TaskError(f"{section}.{error.argument}", error.value, error.reason)
 
 
 def _state(robot: Robot, spec: Any, key: str) -> np.ndarray:
@@ -266,27 +393,31 @@ def _goal(robot: Robot, spec: Any) -> np.ndarray | FrameGoal:
         raise _task_error(e, "goal", "goal", spec) from e
 
 
-def _bounds(robot: Robot, spec: Any) -> list[Bound]:
+def _bounds(robot: Robot, spec: Any) -> tuple[list[Bound], list[int]]:
+    """The bounds, and for each the index of the task-file entry it came from (``joint: all``
+    expands one entry into a bound per joint)."""
     if spec is None:
-        return []
-    if not isinstance(spec, list):
-        raise TaskError("bounds", spec, "must be a list of {joint, quantity, lower, upper}")
-    bounds = []
+        return [], []
+    spec = _list(spec, "bounds", "{joint, quantity, lower, upper}")
+    bounds: list[Bound] = []
+    origins: list[int] = []
+    seen: dict[tuple, int] = {}
     for i, item in enumerate(spec):
         key = f"bounds[{i}]"
         item = _mapping(item, key, BOUND_KEYS)
         joint = _required(item, "joint", f"{key}.joint")
-        quantity = _required(item, "quantity", f"{key}.quantity")
-        if quantity not in QUANTITIES:
-            raise TaskError(f"{key}.quantity", quantity, f"must be one of {', '.join(QUANTITIES)}")
+        quantity = _name(_required(item, "quantity", f"{key}.quantity"), f"{key}.quantity", tuple(QUANTITIES))
         kind = QUANTITIES[quantity]
+        if not isinstance(joint, str):
+            raise TaskError(f"{key}.joint", joint, f"must be a joint name (joints: {', '.join(robot.joint_names)}; "
+                                                   "or 'all')")
         if joint == "all" and "all" not in robot.joint_names:
             joints = robot.active_joints if kind != "state" else robot.joints
         elif joint in robot.joint_names:
-            joints = [robot.joint(joint)]
+            joints = (robot.joint(joint),)
             if kind != "state" and joints[0].passive:
-                raise TaskError(f"{key}.joint", joint, f"is passive: only active joints have a {quantity} to bound "
-                                f"(active: {', '.join(j.name for j in robot.active_joints)})")
+                raise TaskError(f"{key}.joint", joint, f"is passive: only active joints have {_article(quantity)} "
+                                f"to bound (active: {', '.join(j.name for j in robot.active_joints)})")
         else:
             raise TaskError(f"{key}.joint", joint,
                             f"joint not in the URDF (joints: {', '.join(robot.joint_names)}; or 'all')")
@@ -296,7 +427,7 @@ def _bounds(robot: Robot, spec: Any) -> list[Bound]:
         if from_urdf and ("lower" in item or "upper" in item):
             raise TaskError(f"{key}.urdf_limit", from_urdf,
                             "takes the limits from the URDF: give it or lower/upper, not both")
-        if not from_urdf and "lower" not in item and "upper" not in item:
+        if not from_urdf and item.get("lower") is None and item.get("upper") is None:
             raise TaskError(key, dict(item), "needs 'lower', 'upper' or both (or urdf_limit: true)")
         for j in joints:
             if from_urdf:
@@ -306,12 +437,22 @@ def _bounds(robot: Robot, spec: Any) -> list[Bound]:
                 upper = parse_number(item["upper"], f"{key}.upper") if item.get("upper") is not None else math.inf
                 if not lower < upper:
                     raise TaskError(f"{key}.lower", item.get("lower"), f"must be < upper = {item.get('upper')}")
-            if kind == "state":
-                index = robot.state_index(j.name, quantity)
-            else:
-                index = robot.active_joints.index(j)
-            bounds.append(Bound(index, lower, upper, f"{j.name}.{quantity}", kind))
-    return bounds
+            label = f"{j.name}.{quantity}"
+            if (label, lower, upper) in seen:
+                raise TaskError(key, dict(item), f"repeats bounds[{seen[label, lower, upper]}] on {label}: "
+                                                 "give each bound once")
+            seen[label, lower, upper] = i
+            if len(bounds) == limits.BOUNDS:
+                raise TaskError("bounds", f"<{len(spec)} entries>",
+                                f"expands to more than {limits.BOUNDS} bounds")
+            index = robot.state_index(j.name, quantity) if kind == "state" else robot.active_joints.index(j)
+            bounds.append(Bound(index, lower, upper, label, kind))
+            origins.append(i)
+    return bounds, origins
+
+
+def _article(word: str) -> str:
+    return ("an " if word[0] in "aeiou" else "a ") + word
 
 
 def _urdf_limits(robot: Robot, joint, quantity: str, key: str) -> tuple[float, float]:
@@ -335,9 +476,7 @@ def _urdf_limits(robot: Robot, joint, quantity: str, key: str) -> tuple[float, f
 
 def _control(robot: Robot, spec: Any, horizon: float) -> tuple[ControlBasis, np.ndarray | None]:
     spec = _mapping(spec, "control", CONTROL_KEYS)
-    name = spec.get("basis", FourierBasis.name)
-    if name not in BASES:
-        raise TaskError("control.basis", name, f"unknown basis (available: {', '.join(sorted(BASES))})")
+    name = _name(spec.get("basis", FourierBasis.name), "control.basis", tuple(sorted(BASES)), "unknown basis")
     cls = BASES[name]
     for other in BASES.values():
         if other.size_key != cls.size_key and other.size_key in spec:
@@ -349,13 +488,16 @@ def _control(robot: Robot, spec: Any, horizon: float) -> tuple[ControlBasis, np.
         size = int(size)
     try:  # each basis checks its own size (Legendre takes degree 0, B-splines need 2 knots)
         basis = cls(size, horizon)
-    except ValueError as e:
-        raise TaskError(key, size, str(e)) from None
+    except ProblemError as e:
+        raise TaskError(key, size, e.reason) from None
+    parameters = basis.parameter_size(robot.m)
+    if parameters > limits.PARAMETERS:
+        raise TaskError(key, size, f"gives {parameters} control parameters ({basis.n_functions} per active joint x "
+                                   f"{robot.m}), more than the limit of {limits.PARAMETERS}")
     initial = spec.get("initial")
     if initial is not None:
         # its length is checked by the Problem, against the basis and the active joints
-        if not isinstance(initial, list):
-            raise TaskError("control.initial", initial, f"must be a list of {basis.parameter_size(robot.m)} numbers")
+        initial = _list(initial, "control.initial", f"{parameters} numbers")
         initial = np.array([parse_number(v, f"control.initial[{i}]") for i, v in enumerate(initial)])
     return basis, initial
 
@@ -366,8 +508,18 @@ def _settings(spec: Any) -> SolverSettings:
     spec = _mapping(spec, "solver", SOLVER_KEYS)
     values = {}
     for name, value in spec.items():
-        if name in ("integrator", "kernel", "refinements"):
-            values[name] = value  # checked by SolverSettings
+        key = f"solver.{name}"
+        if name in ("integrator", "kernel"):
+            values[name] = _name(value, key, INTEGRATORS if name == "integrator" else KERNELS)
+        elif name == "refinements":
+            if isinstance(value, float) and value.is_integer():
+                value = int(value)
+            if isinstance(value, bool) or not isinstance(value, int) or value < 0:
+                raise TaskError(key, value, "must be an integer >= 0")
+            values[name] = value
         else:
-            values[name] = _positive(value, f"solver.{name}", integer=name in INTEGER_SOLVER_KEYS)
-    return SolverSettings(**values)
+            values[name] = _positive(value, key, integer=name in INTEGER_SOLVER_KEYS)
+    try:
+        return SolverSettings(**values)
+    except ProblemError as e:
+        raise TaskError("solver." + (e.argument or ""), e.value, e.reason) from None

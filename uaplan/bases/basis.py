@@ -13,6 +13,9 @@ import math
 import numpy as np
 import numpy.typing as npt
 
+from .. import limits
+from ..errors import ProblemError, shorten
+
 
 class ControlBasis(abc.ABC):
     """Scalar basis functions phi_1..phi_k on [0, T], shared by every control channel."""
@@ -23,8 +26,10 @@ class ControlBasis(abc.ABC):
     size_key: str = ""
 
     def __init__(self, horizon: float):
-        if not (isinstance(horizon, (int, float)) and math.isfinite(horizon) and horizon > 0):
-            raise ValueError(f"horizon must be a positive number, got {horizon!r}")
+        low, high = limits.HORIZON
+        if isinstance(horizon, bool) or not (isinstance(horizon, (int, float, np.integer, np.floating))
+                                             and math.isfinite(horizon) and low <= horizon <= high):
+            raise ProblemError.of("horizon", horizon, f"must be a number in [{low:g}, {high:g}] [s]")
         self.horizon = float(horizon)
 
     @property
@@ -58,8 +63,10 @@ class ControlBasis(abc.ABC):
 
 
 
-def check_count(name: str, value, minimum: int) -> int:
-    if isinstance(value, bool) or not isinstance(value, (int, np.integer)) or value < minimum:
+def check_count(name: str, value, minimum: int, maximum: int) -> int:
+    """``value`` as an int in [minimum, maximum], or ProblemError naming ``name``."""
+    if isinstance(value, bool) or not isinstance(value, (int, np.integer)) or not minimum <= value <= maximum:
         what = "a positive integer" if minimum == 1 else f"an integer >= {minimum}"
-        raise ValueError(f"{name} must be {what}, got {value!r}")
+        raise ProblemError(f"{name} must be {what} and at most {maximum}, got {shorten(value)}", name, value,
+                           f"must be {what} and at most {maximum}")
     return int(value)

@@ -5,6 +5,7 @@ from __future__ import annotations
 import numpy as np
 import numpy.typing as npt
 
+from .. import limits
 from .basis import ControlBasis, check_count
 
 
@@ -26,7 +27,7 @@ class BSplineBasis(ControlBasis):
 
     def __init__(self, knots: int, horizon: float):
         super().__init__(horizon)
-        self.knots = check_count("knots", knots, 2)
+        self.knots = check_count("knots", knots, 2, limits.KNOTS)
         inner = np.linspace(0.0, self.horizon, self.knots)
         self._vector = np.concatenate(([0.0] * self.degree, inner, [self.horizon] * self.degree))
 

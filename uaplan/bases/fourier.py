@@ -7,6 +7,7 @@ import math
 import numpy as np
 import numpy.typing as npt
 
+from .. import limits
 from .basis import ControlBasis, check_count
 
 
@@ -25,7 +26,7 @@ class FourierBasis(ControlBasis):
 
     def __init__(self, harmonics: int, horizon: float):
         super().__init__(horizon)
-        self.harmonics = check_count("harmonics", harmonics, 1)
+        self.harmonics = check_count("harmonics", harmonics, 1, limits.HARMONICS)
         self.omega = 2.0 * math.pi / self.horizon
         self._k = np.arange(1, self.harmonics + 1)
         self._k_omega = self._k * self.omega

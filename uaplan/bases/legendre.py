@@ -5,6 +5,7 @@ from __future__ import annotations
 import numpy as np
 import numpy.typing as npt
 
+from .. import limits
 from .basis import ControlBasis, check_count
 
 
@@ -24,7 +25,7 @@ class LegendreBasis(ControlBasis):
 
     def __init__(self, degree: int, horizon: float):
         super().__init__(horizon)
-        self.degree = check_count("degree", degree, 0)
+        self.degree = check_count("degree", degree, 0, limits.DEGREE)
 
     @property
     def n_functions(self) -> int:
