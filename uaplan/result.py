@@ -4,7 +4,6 @@ from __future__ import annotations
 
 import enum
 import os
-import zipfile
 from dataclasses import dataclass, field
 from functools import cached_property
 from typing import TYPE_CHECKING, NamedTuple
@@ -12,7 +11,8 @@ from typing import TYPE_CHECKING, NamedTuple
 import numpy as np
 
 from .end_point_map import Trajectory
-from .errors import ResultFileError
+from . import limits
+from .errors import ResultFileError, shorten
 from .verification import Verification
 
 if TYPE_CHECKING:
@@ -36,8 +36,9 @@ MESSAGES = {
     Status.STALLED: "stalled: no step along the Jacobian direction reduces the error "
     "(bounds too tight for the horizon and basis, or a singular configuration)",
     Status.DIVERGED: "diverged: the simulated motion is not finite (the initial controls are too large?)",
-    Status.UNVERIFIED: "converged on the integration grid, but the dense re-simulation misses the goal or a bound "
-    "(after the grid refinements solver.refinements allows): raise solver.steps or solver.refinements",
+    Status.UNVERIFIED: "converged on the integration grid, but the dense re-simulation misses the goal or a bound, "
+    "also on the refined grids (the re-simulation's message says why; a finer grid no longer helped, or the motion "
+    "is beyond the re-simulation's budget)",
 }
 
 
@@ -69,6 +70,8 @@ class PlanResult:
         goal_path: For a frame goal, the world path (K, 3) of its point on the grid ``t``
             (empty for a state goal), computed when first asked for.
         problem: The :class:`~uaplan.problem.Problem` that was solved.
+        total_iterations: Iterations of every initial guess tried (``iterations`` are this plan's).
+        total_elapsed: Wall time of every initial guess tried [s] (``elapsed`` is this plan's).
     """
 
     status: Status
@@ -88,6 +91,8 @@ class PlanResult:
     goal_labels: tuple[str, ...] = ()
     goal_error: np.ndarray = field(default_factory=lambda: np.zeros(0))
     problem: "Problem | None" = field(default=None, repr=False, compare=False)
+    total_iterations: int | None = None
+    total_elapsed: float | None = None
 
     # derived on the grid when first read (a model call per grid point, not part of the solve)
     @cached_property
@@ -112,6 +117,16 @@ class PlanResult:
     def success(self) -> bool:
         """True when the run converged and the dense re-simulation confirms it."""
         return self.status is Status.CONVERGED
+
+    @property
+    def all_iterations(self) -> int:
+        """Iterations of every initial guess tried."""
+        return self.iterations if self.total_iterations is None else int(self.total_iterations)
+
+    @property
+    def all_elapsed(self) -> float:
+        """Wall time of every initial guess tried [s]."""
+        return self.elapsed if self.total_elapsed is None else float(self.total_elapsed)
 
     @property
     def iterations(self) -> int:
@@ -143,14 +158,21 @@ class PlanResult:
     def summary(self) -> str:
         """A few lines for a terminal: status, iterations, errors, bounds, time."""
         v = self.verification
+        if self.attempts > 1:
+            work = (f"iterations: {self.iterations} in this plan, {self.all_iterations} in all; time: "
+                    f"{self.elapsed:.2f} s for this plan, {self.all_elapsed:.2f} s in all; "
+                    f"initial guesses tried: {self.attempts}")
+        else:
+            work = f"iterations: {self.iterations}, time: {self.elapsed:.2f} s"
         lines = [
             f"status: {self.message}",
-            f"iterations: {self.iterations}, time: {self.elapsed:.2f} s"
-            + (f", initial guesses tried: {self.attempts}" if self.attempts > 1 else "")
+            work
             + (f", grid refined {self.refinements}x to {self.problem.settings.steps} steps" if self.refinements else ""),
             f"error norm (planner): {self.error_norms[-1]:.3e}" if self.error_norms.size else "error norm: n/a",
             f"terminal error (dense re-simulation): {v.terminal_error:.3e}",
         ]
+        if not v.success:
+            lines.append(f"re-simulation: {v.message}")
         for b in v.bounds:
             state = "held" if b.held else f"VIOLATED by {b.violation:.3g}"
             lines.append(
@@ -160,18 +182,24 @@ class PlanResult:
         return "\n".join(lines)
 
     def save(self, path) -> None:
-        """Write the result as a ``.npz`` archive (see the README for its keys)."""
+        """Write the result as a ``.npz`` archive (see the README for its keys) to a path or an
+        open binary file.  ``uaplan solve --output`` writes it atomically
+        (:func:`uaplan.outputs.write_atomically`)."""
         v = self.verification
         np.savez(
             path,
+            format_version=np.int64(FORMAT_VERSION),
+            task_hash=np.str_(self.problem.fingerprint() if self.problem is not None else ""),
             t=self.t, x=self.x, u=self.u, tau=self.tau, **{"lambda": self.lam},
             error_norms=self.error_norms, step_sizes=self.step_sizes,
             success=np.bool_(self.success), status=np.str_(self.status.value), message=np.str_(self.message),
             iterations=np.int64(self.iterations), attempts=np.int64(self.attempts), elapsed=np.float64(self.elapsed),
+            total_iterations=np.int64(self.all_iterations), total_elapsed=np.float64(self.all_elapsed),
             refinements=np.int64(self.refinements),
             steps=np.int64(self.problem.settings.steps if self.problem is not None else len(self.t) - 1),
             penalty=np.float64(self.penalty), state_labels=np.array(self.state_labels),
             verified_terminal_error=np.float64(v.terminal_error),
+            verification_message=np.str_(v.message),
             bound_labels=np.array([b.label for b in v.bounds], dtype=str),
             bound_limits=np.array([[b.lower, b.upper] for b in v.bounds], dtype=float).reshape(-1, 2),
             bound_extremes=np.array([[b.minimum, b.maximum] for b in v.bounds], dtype=float).reshape(-1, 2),
@@ -182,10 +210,17 @@ class PlanResult:
         )
 
 
+#: Version of the result-file layout; files of another version are refused by :func:`load_result`.
+#: 2: ``format_version``, ``task_hash``, ``total_iterations``, ``total_elapsed``,
+#: ``verification_message`` added.
+FORMAT_VERSION = 2
+
+
 class SavedResult(NamedTuple):
     """A result read back from its ``.npz`` file (the arrays plotting and playback need).
 
-    Attributes have the meaning of those of :class:`PlanResult`.
+    Attributes have the meaning of those of :class:`PlanResult`; ``task_hash`` is the
+    :meth:`~uaplan.problem.Problem.fingerprint` of the problem it was planned for.
     """
 
     path: str
@@ -199,19 +234,112 @@ class SavedResult(NamedTuple):
     status: str
     message: str
     goal_path: np.ndarray
+    task_hash: str
+
+
+def _read_members(path: str) -> dict[str, np.ndarray]:
+    """Every array of an .npz file, each header checked against its member's size before its data
+    is read (a forged header cannot make it allocate more than the file holds), none pickled."""
+    import zipfile
+
+    from numpy.lib import format as npy
+
+    arrays: dict[str, np.ndarray] = {}
+    with zipfile.ZipFile(path) as archive:
+        members = archive.infolist()
+        if len(members) > 64:
+            raise ValueError(f"holds {len(members)} members, not a uaplan result")
+        total = sum(m.file_size for m in members)
+        if total > limits.RESULT_ARRAY_BYTES:
+            raise ValueError(f"unpacks to {total} bytes, more than the limit of {limits.RESULT_ARRAY_BYTES}")
+        for member in members:
+            if not member.filename.endswith(".npy"):
+                raise ValueError(f"holds {member.filename!r}, which is not an array")
+            with archive.open(member) as f:
+                version = npy.read_magic(f)
+                if version == (1, 0):
+                    shape, fortran, dtype = npy.read_array_header_1_0(f)
+                elif version in ((2, 0), (3, 0)):
+                    shape, fortran, dtype = npy.read_array_header_2_0(f)
+                else:
+                    raise ValueError(f"{member.filename}: array format {version}")
+                if dtype.hasobject:
+                    raise ValueError(f"{member.filename}: holds Python objects")
+                size = dtype.itemsize * int(np.prod(shape, dtype=object))
+                if size > member.file_size:
+                    raise ValueError(f"{member.filename}: its header announces {size} bytes, the member holds "
+                                     f"{member.file_size}")
+                data = f.read(size)
+                if len(data) != size:
+                    raise ValueError(f"{member.filename}: truncated")
+                array = np.frombuffer(data, dtype=dtype)
+                array = array.reshape(shape[::-1]).T if fortran else array.reshape(shape)
+                arrays[member.filename[:-4]] = array.copy()
+    return arrays
 
 
 def load_result(path) -> SavedResult:
-    """Read a result written by :meth:`PlanResult.save` (or ``uaplan solve --output``)."""
+    """Read a result written by :meth:`PlanResult.save` (or ``uaplan solve --output``).
+
+    Everything is checked before it is used: the file's size, each array's header against the
+    bytes it holds, the format version, the keys, their shapes and types; a file that fails is
+    refused with :class:`~uaplan.errors.ResultFileError` saying why."""
+    import stat
+    import zipfile
+
+    if not isinstance(path, (str, os.PathLike)):
+        raise ResultFileError(repr(path), "must be the path of a result file")
     path = os.fspath(path)
     try:
-        with np.load(path) as data:
-            return SavedResult(
-                path, data["t"], data["x"], data["u"], data["tau"], data["lambda"], data["error_norms"],
-                bool(data["success"]), str(data["status"]), str(data["message"]),
-                data["goal_path"] if "goal_path" in data else np.zeros((0, 3)),
-            )
+        info = os.stat(path)
     except FileNotFoundError:
         raise ResultFileError(path, "does not exist") from None
-    except (OSError, ValueError, KeyError, zipfile.BadZipFile) as e:
-        raise ResultFileError(path, f"is not a uaplan result file ({e})") from e
+    except OSError as e:
+        raise ResultFileError(path, f"cannot be read: {e.strerror}") from None
+    if not stat.S_ISREG(info.st_mode):
+        raise ResultFileError(path, "is not a regular file")
+    if info.st_size > limits.RESULT_FILE_BYTES:
+        raise ResultFileError(path, f"has {info.st_size} bytes, more than the limit of {limits.RESULT_FILE_BYTES}")
+    try:
+        data = _read_members(path)
+    except (zipfile.BadZipFile, zipfile.LargeZipFile):
+        raise ResultFileError(path, "is not a uaplan result file (not an .npz archive)") from None
+    except (OSError, ValueError, EOFError, KeyError, NotImplementedError, RuntimeError) as e:
+        raise ResultFileError(path, f"is not a uaplan result file ({shorten(str(e))})") from None
+    return _saved_result(path, data)
+
+
+def _saved_result(path: str, data: dict[str, np.ndarray]) -> SavedResult:
+    def key(name: str, kind: str, ndim: int) -> np.ndarray:
+        if name not in data:
+            raise ResultFileError(path, f"has no {name!r}: not a uaplan result file")
+        value = data[name]
+        ok = value.ndim == ndim and (
+            (kind == "float" and value.dtype.kind in "fi") or (kind == "int" and value.dtype.kind in "iu")
+            or (kind == "bool" and value.dtype.kind == "b") or (kind == "str" and value.dtype.kind == "U"))
+        if not ok:
+            raise ResultFileError(path, f"{name!r} is {value.dtype} of shape {value.shape}, not a uaplan result file")
+        return value
+
+    if "format_version" not in data:
+        raise ResultFileError(path, "has no format version: written by an older uaplan or another program; "
+                                    "plan the task again")
+    version = int(key("format_version", "int", 0))
+    if version != FORMAT_VERSION:
+        raise ResultFileError(path, f"has format version {version}; this uaplan reads version {FORMAT_VERSION}")
+    t, x, u, tau = key("t", "float", 1), key("x", "float", 2), key("u", "float", 2), key("tau", "float", 2)
+    K = t.shape[0]
+    if K < 2 or x.shape[0] != K or u.shape[0] != K or tau.shape[0] != K or u.shape[1] != tau.shape[1]:
+        raise ResultFileError(path, f"holds arrays of mismatched lengths (t {t.shape}, x {x.shape}, u {u.shape}, "
+                                    f"tau {tau.shape})")
+    if not (np.all(np.isfinite(t)) and np.all(np.diff(t) > 0)):
+        raise ResultFileError(path, "its times t are not finite and increasing")
+    goal_path = key("goal_path", "float", 2) if "goal_path" in data else np.zeros((0, 3))
+    if goal_path.size and goal_path.shape != (K, 3):
+        raise ResultFileError(path, f"goal_path has shape {goal_path.shape}, expected ({K}, 3)")
+    return SavedResult(
+        path, t.astype(float), x.astype(float), u.astype(float), tau.astype(float),
+        key("lambda", "float", 1).astype(float), key("error_norms", "float", 1).astype(float),
+        bool(key("success", "bool", 0)), str(key("status", "str", 0)), str(key("message", "str", 0)),
+        goal_path.astype(float), str(key("task_hash", "str", 0)),
+    )
