@@ -7,7 +7,8 @@
 
 Exit status: 0 success; 1 the work ran but did not succeed (``solve``: not converged or not
 verified, the result is still written and marked unsuccessful; ``check``: a problem found);
-2 bad input (one message naming the file, key and value; nothing is written).
+2 bad input (one message naming the file, key and value; nothing is written); 130 interrupted
+(Ctrl-C), 143 terminated (SIGTERM): the previous output files are left as they were.
 """
 
 from __future__ import annotations
@@ -15,20 +16,26 @@ from __future__ import annotations
 import argparse
 import math
 import os
+import signal
 import sys
-import tempfile
+import threading
 from typing import Sequence
 
 import numpy as np
 
 from . import __version__
-from .errors import ModelError, ResultFileError, UaplanError
+from . import limits
+from .errors import ModelError, OutputError, ResultFileError, UaplanError, shorten
 from .goals import StateGoal
+from .outputs import check_output_directory, check_output_file, write_atomically
 from .planner import Iteration, check_gram_rank, gram_rank, plan
 from .result import load_result
+from .robot import EXAMPLE_ROBOT_DATA_PREFIX
 from .task import Task, load_task
 
 EXIT_SUCCESS, EXIT_FAILURE, EXIT_BAD_INPUT = 0, 1, 2
+#: Exit status after Ctrl-C (128 + SIGINT) and after SIGTERM (128 + SIGTERM).
+EXIT_INTERRUPTED, EXIT_TERMINATED = 130, 143
 
 
 def get_argument_parser() -> argparse.ArgumentParser:
@@ -50,10 +57,11 @@ def get_argument_parser() -> argparse.ArgumentParser:
     solve.add_argument("--html", metavar="FILE", help="also write a self-contained HTML animation")
     solve.add_argument("--play", action="store_true", help="play the motion in meshcat afterwards")
     solve.add_argument("--quiet", "-q", action="store_true", help="print only the closing summary")
-    solve.add_argument("--restarts", type=_positive_int, default=1, metavar="K",
+    solve.add_argument("--restarts", type=_count("restarts", 1, limits.RESTARTS), default=1, metavar="K",
                        help="try up to K initial guesses (control.initial, then K-1 seeded random ones) and "
-                            "keep the first verified plan (default 1)")
-    solve.add_argument("--seed", type=int, default=0, help="seed of the random initial guesses (default 0)")
+                            f"keep the first verified plan (default 1, at most {limits.RESTARTS})")
+    solve.add_argument("--seed", type=_count("seed", 0, limits.SEED), default=0,
+                       help=f"seed of the random initial guesses, 0 to {limits.SEED} (default 0)")
     solve.set_defaults(run=solve_command)
 
     plot = sub.add_parser("plot", help="write the figures of a planned motion")
@@ -66,19 +74,31 @@ def get_argument_parser() -> argparse.ArgumentParser:
     play.add_argument("task", help="YAML task file the result was planned for")
     play.add_argument("result", help="result .npz file")
     play.add_argument("--html", metavar="FILE", help="write a self-contained HTML animation instead")
-    play.add_argument("--loops", type=int, default=None, help="play this many times (default: until Ctrl-C)")
+    play.add_argument("--loops", type=_count("loops", 1, LOOPS), default=None,
+                      help=f"play this many times, at most {LOOPS} (default: until Ctrl-C)")
     play.set_defaults(run=play_command)
     return parser
 
 
-def _positive_int(text: str) -> int:
-    try:
-        value = int(text)
-    except ValueError:
-        value = 0
-    if value < 1:
-        raise argparse.ArgumentTypeError(f"must be a positive integer, got {text!r}")
-    return value
+#: Most playback loops.
+LOOPS = 1_000_000
+
+
+def _count(name: str, low: int, high: int):
+    """An argparse type: an integer in [low, high] (argparse exits 2 with the message otherwise)."""
+
+    def parse(text: str) -> int:
+        try:
+            value = int(text)
+        except ValueError:
+            value = None
+        if value is None or not low <= value <= high:
+            what = "a positive integer" if low == 1 else f"an integer >= {low}"
+            raise argparse.ArgumentTypeError(f"must be {what} of at most {high}, got {shorten(text)}")
+        return value
+
+    parse.__name__ = name
+    return parse
 
 
 # ------------------------------------------------------------------------------------------------
@@ -90,6 +110,9 @@ class Progress:
         self.live = hasattr(self.stream, "isatty") and self.stream.isatty()
 
     def __call__(self, it: Iteration) -> None:
+        if it.restart:
+            self.close()
+            self.stream.write(f"{it.phase} from here, after {it.iteration} iterations:\n")
         margin = "" if math.isinf(it.bound_margin) else f"  margin {it.bound_margin:+.4f}"
         line = (
             f"iter {it.iteration:4d}  |e| {it.error_norm:.3e}  end-point {it.end_point_error:.3e}  "
@@ -107,34 +130,31 @@ class Progress:
             self.stream.flush()
 
 
-def _check_output_directory(option: str, path: str) -> None:
-    directory = os.path.dirname(os.path.abspath(path))
-    if not os.path.isdir(directory):
-        raise UaplanError(f"{option} {path!r}: directory {directory!r} does not exist")
-
-
-def _write_atomically(result, output: str) -> None:
-    """Write the .npz next to its destination, then rename: no half-written file is left."""
-    fd, tmp = tempfile.mkstemp(suffix=".npz", dir=os.path.dirname(os.path.abspath(output)))
-    try:
-        with os.fdopen(fd, "wb") as f:
-            result.save(f)
-        os.replace(tmp, output)
-    except BaseException:
-        if os.path.exists(tmp):
-            os.unlink(tmp)
-        raise
+def _inputs(task: Task, *others: str) -> list[str]:
+    """The files a command reads: its task file, the URDF (when it is a file), and ``others``."""
+    paths = [task.path or "", *others]
+    if not task.urdf.startswith(EXAMPLE_ROBOT_DATA_PREFIX):
+        paths.append(task.urdf)
+    return [p for p in paths if p]
 
 
 def _load_result_for(task: Task, path: str):
+    """The result file, refused unless it was planned for this task and holds a finite motion."""
     result = load_result(path)
-    robot = task.problem.robot
-    if result.x.ndim != 2 or result.x.shape[1] != robot.state_dim:
+    problem = task.problem
+    robot = problem.robot
+    if result.x.shape[1] != robot.state_dim:
         raise ResultFileError(path, f"holds states of dimension {result.x.shape[1:]}, the task's robot has "
                                     f"{robot.state_dim} ({', '.join(robot.state_labels)})")
-    if result.lam.shape != (task.problem.parameter_size,):
-        raise ResultFileError(path, f"holds {result.lam.size} control parameters, the task has "
-                                    f"{task.problem.parameter_size}")
+    if result.task_hash != problem.fingerprint():
+        raise ResultFileError(path, f"was planned for another task (its task hash {result.task_hash[:12]}... is "
+                                    f"not {problem.fingerprint()[:12]}... of {task.path}): robot, start, goal, "
+                                    "horizon, basis or bounds differ")
+    if result.lam.shape != (problem.parameter_size,) or result.u.shape[1] != robot.m:
+        raise ResultFileError(path, f"holds {result.lam.size} control parameters for {result.u.shape[1]} controls, "
+                                    f"the task has {problem.parameter_size} for {robot.m}")
+    if not np.all(np.isfinite(result.x)):
+        raise ResultFileError(path, "holds states that are not finite (the plan diverged): there is no motion to show")
     return result
 
 
@@ -189,15 +209,29 @@ def check_command(args: argparse.Namespace) -> int:
 
 
 def solve_command(args: argparse.Namespace) -> int:
-    for option in ("output", "html"):
-        if getattr(args, option) is not None:
-            _check_output_directory(f"--{option}", getattr(args, option))
     task = load_task(args.task)
     problem = task.problem
+    inputs = _inputs(task)
+    # every output is checked before any work: a refused one leaves nothing written
+    output = None if args.output is None else check_output_file("--output", args.output, inputs)
+    html = None if args.html is None else check_output_file("--html", args.html, inputs)
+    if output is not None and html is not None and output == html:
+        raise OutputError("--html", args.html, "is also the --output file")
+    if args.plot is not None:
+        from .plots import FIGURES
+
+        figures = check_output_directory("--plot", args.plot, FIGURES, inputs)
+        if output is not None and os.path.dirname(output) == figures and os.path.basename(output) in FIGURES:
+            raise OutputError("--output", args.output, "is one of the figures --plot writes")
+    if args.html is not None or args.play:
+        from .playback import geometry_models
+
+        geometry_models(task.urdf)  # a missing mesh is refused now, not after the plan is written
     progress = None
     if not args.quiet:
         print(describe(task), flush=True)
         progress = Progress()
+
     def on_attempt(attempt: int, result) -> None:
         if progress is not None:
             progress.close()
@@ -213,20 +247,25 @@ def solve_command(args: argparse.Namespace) -> int:
 
     result = plan(problem, callback=progress, restarts=args.restarts, seed=args.seed, on_attempt=on_attempt,
                   on_refine=on_refine)
+    if progress is not None:
+        progress.close()
     print(result.summary())
-    if args.output is not None:
-        _write_atomically(result, args.output)
+    if output is not None:
+        write_atomically(output, result.save)
         print(f"result written to {args.output}")
-    if args.plot is not None:
+    drawable = bool(np.all(np.isfinite(result.x)))
+    if not drawable and (args.plot is not None or args.html is not None or args.play):
+        print("the motion is not finite: no figures or animation", flush=True)
+    if args.plot is not None and drawable:
         from .plots import plot_result
 
         for path in plot_result(problem, result, args.plot):
             print(f"figure written to {path}")
-    if args.html is not None:
+    if args.html is not None and drawable:
         from .playback import export_html
 
         print(f"animation written to {export_html(problem, result, task.urdf, args.html)}")
-    if args.play:
+    if args.play and drawable:
         from .playback import play
 
         play(problem, result, task.urdf)
@@ -235,9 +274,10 @@ def solve_command(args: argparse.Namespace) -> int:
 
 def plot_command(args: argparse.Namespace) -> int:
     task = load_task(args.task)
-    result = _load_result_for(task, args.result)
-    from .plots import plot_result
+    from .plots import FIGURES, plot_result
 
+    check_output_directory("--out", args.out, FIGURES, _inputs(task, args.result))
+    result = _load_result_for(task, args.result)
     for path in plot_result(task.problem, result, args.out):
         print(f"figure written to {path}")
     return EXIT_SUCCESS
@@ -245,31 +285,59 @@ def plot_command(args: argparse.Namespace) -> int:
 
 def play_command(args: argparse.Namespace) -> int:
     task = load_task(args.task)
+    if args.html is not None:
+        check_output_file("--html", args.html, _inputs(task, args.result))
     result = _load_result_for(task, args.result)
     from .playback import export_html, play
 
     if args.html is not None:
-        _check_output_directory("--html", args.html)
         print(f"animation written to {export_html(task.problem, result, task.urdf, args.html)}")
     else:
         play(task.problem, result, task.urdf, loops=args.loops)
     return EXIT_SUCCESS
 
 
+class Terminated(KeyboardInterrupt):
+    """SIGTERM, raised where the program is so that every ``finally`` runs (temporary files are
+    removed, the meshcat server is stopped) before the command exits with 143."""
+
+
+def _terminate(signum, frame):
+    raise Terminated()
+
+
 def main(argv: Sequence[str] | None = None) -> int:
     parser = get_argument_parser()
     args = parser.parse_args(argv)
+    previous = None
+    if threading.current_thread() is threading.main_thread():
+        previous = signal.signal(signal.SIGTERM, _terminate)
     try:
         return args.run(args)
     except UaplanError as e:
         print(f"uaplan: error: {e}", file=sys.stderr)
         return EXIT_BAD_INPUT
+    except Terminated:
+        print("\nuaplan: terminated", file=sys.stderr)
+        return EXIT_TERMINATED
     except KeyboardInterrupt:
         print("\nuaplan: interrupted", file=sys.stderr)
-        return 130
+        return EXIT_INTERRUPTED
     except BrokenPipeError:  # output piped into a reader that stopped (| head): not an error of ours
         sys.stdout = open(os.devnull, "w")
         return EXIT_SUCCESS
+    except MemoryError:
+        print("uaplan: error: out of memory (the task is larger than this machine allows)", file=sys.stderr)
+        return EXIT_FAILURE
+    except Exception as e:  # a bug of ours: one line, the traceback on request
+        if os.environ.get("UAPLAN_DEBUG"):
+            raise
+        print(f"uaplan: internal error: {type(e).__name__}: {shorten(str(e))} "
+              "(please report it; UAPLAN_DEBUG=1 shows the traceback)", file=sys.stderr)
+        return EXIT_FAILURE
+    finally:
+        if previous is not None:
+            signal.signal(signal.SIGTERM, previous)
 
 
 if __name__ == "__main__":  # pragma: no cover

@@ -11,14 +11,16 @@ import contextlib
 import io
 import os
 import time
+from typing import NamedTuple
 
 import numpy as np
 import pinocchio as pin
 
 from .errors import ModelError
 from .goals import StateGoal
+from .outputs import check_output_file, write_text_atomically
 from .problem import Problem
-from .robot import resolve_urdf
+from .robot import captured_stderr, resolve_urdf
 
 #: Frame rate of the animation [1/s].
 FRAME_RATE = 30
@@ -26,6 +28,8 @@ FRAME_RATE = 30
 GHOST_ALPHA = 0.25
 #: Radius of the sphere marking a frame goal's target [m].
 TARGET_RADIUS = 0.03
+#: The meshcat node that holds the robot, its goal ghost and the target (world coordinates below it).
+SCENE = "uaplan"
 
 
 def _viewer():
@@ -36,9 +40,10 @@ def _viewer():
         return meshcat.Visualizer()
 
 
-def _visualizers(problem: Problem, urdf: str, viewer):
-    from pinocchio.visualize import MeshcatVisualizer
-
+def geometry_models(urdf: str):
+    """The collision and visual geometry of a URDF (Pinocchio's ``GeometryModel`` pair), every
+    mesh found and readable, or ModelError naming what is missing.  The command line calls it
+    before planning, so that a missing mesh is refused before any file is written."""
     path = resolve_urdf(urdf)
     package_dirs = []
     try:
@@ -49,14 +54,57 @@ def _visualizers(problem: Problem, urdf: str, viewer):
         package_dirs.append(os.path.dirname(os.path.dirname(os.path.normpath(robots))))
     except Exception:
         pass
+    with captured_stderr() as printed:
+        try:
+            _, collision_model, visual_model = pin.buildModelsFromUrdf(path, package_dirs=package_dirs)
+        except Exception as e:
+            detail = "; ".join(printed[:2]) or str(e)
+            raise ModelError(f"visual geometry of {urdf!r} could not be loaded: {detail}") from e
+    for geometry in visual_model.geometryObjects:
+        mesh = getattr(geometry, "meshPath", "")
+        if mesh and not os.path.isfile(mesh) and not mesh.startswith(("BOX", "SPHERE", "CYLINDER", "CAPSULE")):
+            raise ModelError(f"visual geometry of {urdf!r}: mesh {mesh!r} of {geometry.name!r} does not exist")
+    return collision_model, visual_model
+
+
+def mesh_geometry(path: str, scale=None):
+    """A mesh file as meshcat triangle-mesh geometry, loaded by trimesh (which yourdfpy uses for
+    URDF meshes) with the file's scene transforms baked into the vertices.
+
+    meshcat's own Collada loader (three.js) turns a mesh whose file says ``Z_UP`` by -90 degrees
+    about x, as three.js is y-up: the ur5's links are then drawn rotated about their joints
+    (stack-of-tasks/pinocchio#1475, meshcat-python#84).  A triangle mesh has no up axis to
+    misread."""
+    import meshcat.geometry as g
+    import trimesh
+
+    mesh = trimesh.load(path, force="mesh", process=False)
+    vertices = np.asarray(mesh.vertices, dtype=float)
+    faces = np.asarray(mesh.faces, dtype=np.uint32)
+    if vertices.size == 0 or faces.size == 0:
+        raise ModelError(f"mesh {path!r} holds no triangles")
+    return g.TriangularMeshGeometry(vertices, faces)
+
+
+def _visualizer_class():
+    """Pinocchio's MeshcatVisualizer, its mesh files read by :func:`mesh_geometry`."""
+    from pinocchio.visualize import MeshcatVisualizer
+
+    class Visualizer(MeshcatVisualizer):
+        def loadMeshFromFile(self, geometry_object):  # noqa: N802 - Pinocchio's name
+            return mesh_geometry(geometry_object.meshPath)
+
+    return Visualizer
+
+
+def _visualizers(problem: Problem, urdf: str, viewer):
+    MeshcatVisualizer = _visualizer_class()  # noqa: N806
+
     robot = problem.robot
-    try:
-        _, collision_model, visual_model = pin.buildModelsFromUrdf(path, package_dirs=package_dirs)
-    except Exception as e:
-        raise ModelError(f"visual geometry of {urdf!r} could not be loaded: {e}") from e
+    collision_model, visual_model = geometry_models(urdf)
     moving = MeshcatVisualizer(robot.model, collision_model, visual_model)
     moving.initViewer(viewer=viewer)
-    moving.loadViewerModel("robot")
+    moving.loadViewerModel(f"{SCENE}/robot")
     if not isinstance(problem.target, StateGoal):
         return moving, None
     ghost_visual = visual_model.copy()
@@ -67,7 +115,7 @@ def _visualizers(problem: Problem, urdf: str, viewer):
         geometry.overrideMaterial = True
     ghost = MeshcatVisualizer(robot.model, collision_model.copy(), ghost_visual)
     ghost.initViewer(viewer=viewer)
-    ghost.loadViewerModel("goal")
+    ghost.loadViewerModel(f"{SCENE}/goal")
     return moving, ghost
 
 
@@ -79,12 +127,25 @@ def _show_goal(viewer, ghost, problem: Problem) -> None:
     import meshcat.geometry as g
 
     target = problem.target
-    viewer["target"].set_object(g.Sphere(TARGET_RADIUS), g.MeshLambertMaterial(color=0xE03030, opacity=0.8))
-    viewer["target"].set_transform(pin.SE3(np.eye(3), target.position).homogeneous)
+    viewer[f"{SCENE}/target"].set_object(g.Sphere(TARGET_RADIUS), g.MeshLambertMaterial(color=0xE03030, opacity=0.8))
+    viewer[f"{SCENE}/target"].set_transform(pin.SE3(np.eye(3), target.position).homogeneous)
 
 
-def _frame_camera(viewer, problem: Problem, result) -> None:
-    """Aim the camera at the motion, looking across the plane the robot moves in most."""
+#: Vertical field of view of the exported camera [deg] (three.js' PerspectiveCamera, meshcat's 75).
+FIELD_OF_VIEW = 75.0
+
+
+class Camera(NamedTuple):
+    """Where the viewer's camera is: it looks from ``eye`` at ``target`` (world coordinates [m]),
+    world z up, with a vertical field of view ``fov`` [deg]."""
+
+    eye: np.ndarray
+    target: np.ndarray
+    fov: float
+
+
+def camera_for(problem: Problem, result) -> Camera:
+    """A camera that sees the whole motion, looking across the plane the robot moves in most."""
     robot = problem.robot
     step = max(len(result.x) // 50, 1)
     points = np.concatenate([robot.link_points(robot.split(x)[0])[0] for x in result.x[::step]])
@@ -94,10 +155,26 @@ def _frame_camera(viewer, problem: Problem, result) -> None:
     normal[int(np.argmin(spread))] = -1.0 if np.argmin(spread) == 1 else 1.0
     distance = 1.6 * max(spread.max(), 0.2)
     eye = distance * normal + 0.15 * distance * np.array([0.0, 0.0, 1.0]) * (normal[2] == 0)
-    viewer["/Cameras/default"].set_transform(pin.SE3(np.eye(3), centre).homogeneous)
-    # meshcat's camera lives in a y-up frame: world (x, y, z) is (x, z, -y) there
-    viewer["/Cameras/default/rotated/<object>"].set_property("position", [eye[0], eye[2], -eye[1]])
+    return Camera(centre + eye, centre, FIELD_OF_VIEW)
+
+
+def _frame_camera(viewer, problem: Problem, result) -> Camera:
+    """Aim the viewer's camera at the motion (:func:`camera_for`); returns the camera.
+
+    meshcat's camera (three.js OrbitControls) always looks at the viewer's origin, so the scene
+    is moved instead: the robot's world point ``camera.target`` is put at the viewer's origin
+    (the grid with it), and the camera at ``camera.eye - camera.target`` from there.
+    """
+    camera = camera_for(problem, result)
+    shift = pin.SE3(np.eye(3), -camera.target).homogeneous
+    viewer[SCENE].set_transform(shift)
+    viewer["/Grid"].set_transform(shift)
+    offset = camera.eye - camera.target
+    node = viewer["/Cameras/default/rotated/<object>"]
+    node.set_property("position", [offset[0], offset[2], -offset[1]])  # the camera's node is y-up
+    node.set_property("fov", camera.fov)
     viewer["/Axes"].set_property("visible", False)
+    return camera
 
 
 def _configurations(problem: Problem, result) -> tuple[np.ndarray, list[np.ndarray]]:
@@ -144,24 +221,27 @@ def play(problem: Problem, result, urdf: str, loops: int | None = None, open_bro
         The viewer URL.
     """
     viewer = _viewer()
-    moving, ghost = _visualizers(problem, urdf, viewer)
-    _show_goal(viewer, ghost, problem)
-    _frame_camera(viewer, problem, result)
-    times, configurations = _configurations(problem, result)
-    url = viewer.url()
-    print(f"meshcat viewer: {url}", flush=True)
-    if open_browser:
-        viewer.open()
-    played = 0
-    while loops is None or played < loops:
-        start = time.perf_counter()
-        for t, q in zip(times, configurations):
-            moving.display(q)
-            delay = t - (time.perf_counter() - start)
-            if delay > 0:
-                time.sleep(delay)
-        played += 1
-        time.sleep(0.5)
+    try:
+        moving, ghost = _visualizers(problem, urdf, viewer)
+        _show_goal(viewer, ghost, problem)
+        _frame_camera(viewer, problem, result)
+        times, configurations = _configurations(problem, result)
+        url = viewer.url()
+        print(f"meshcat viewer: {url}", flush=True)
+        if open_browser:
+            viewer.open()
+        played = 0
+        while loops is None or played < loops:
+            start = time.perf_counter()
+            for t, q in zip(times, configurations):
+                moving.display(q)
+                delay = t - (time.perf_counter() - start)
+                if delay > 0:
+                    time.sleep(delay)
+            played += 1
+            time.sleep(0.5)
+    finally:  # also on Ctrl-C and the command line's SIGTERM: no server is left running
+        _stop_server(viewer)
     return url
 
 
@@ -182,6 +262,5 @@ def export_html(problem: Problem, result, urdf: str, path: str) -> str:
         html = viewer.static_html()
     finally:
         _stop_server(viewer)
-    with open(path, "w", encoding="utf-8") as f:
-        f.write(html)
+    write_text_atomically(check_output_file("path", path), html)
     return path

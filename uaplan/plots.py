@@ -12,6 +12,8 @@ from typing import Sequence
 import numpy as np
 
 from .goals import StateGoal
+from .errors import ResultFileError
+from .outputs import check_output_directory, check_output_file, write_atomically
 from .problem import Problem
 
 #: Postures drawn along the path: every T / POSTURES (the paper: PR-bar every 0.2 of T = 1,
@@ -30,10 +32,19 @@ def _pyplot():
     return plt
 
 
+#: The files :func:`plot_result` writes (bounds.png only for a problem with bounds).
+FIGURES = ("bounds.png", "states.png", "controls.png", "convergence.png", "path.png")
+
+
 def _save(fig, out_dir: str, name: str) -> str:
+    """Write the figure atomically (:func:`uaplan.outputs.write_atomically`): a PNG is whole or
+    the previous one stays."""
     path = os.path.join(out_dir, name)
-    fig.savefig(path, dpi=120, bbox_inches="tight")
-    _pyplot().close(fig)
+    try:
+        write_atomically(check_output_file("figure", path), lambda f: fig.savefig(f, format="png", dpi=120,
+                                                                                  bbox_inches="tight"))
+    finally:
+        _pyplot().close(fig)
     return path
 
 
@@ -178,6 +189,10 @@ def plot_result(problem: Problem, result, out_dir: str) -> list[str]:
     ``result`` is a :class:`~uaplan.result.PlanResult` or one read back with
     :func:`~uaplan.result.load_result`.
     """
+    out_dir = check_output_directory("out_dir", out_dir, FIGURES)
+    if not np.all(np.isfinite(result.x)):
+        raise ResultFileError(getattr(result, "path", "result"), "holds states that are not finite (the plan "
+                                                                  "diverged): there is no motion to draw")
     os.makedirs(out_dir, exist_ok=True)
     paths: Sequence[str | None] = [
         plot_bounds(problem, result, out_dir),
