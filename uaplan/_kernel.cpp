@@ -6,6 +6,7 @@
 // Python model), so no Pinocchio object crosses the language boundary and the module does not
 // depend on the binary interface of the installed Pinocchio: only its headers are used.
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <string>
 #include <limits>
@@ -216,6 +217,7 @@ class Kernel {
     Vector xs(n_), dx_sum(n_), grad(n_), u(m_);
     Matrix Ss(n_, jacobian ? s : 0), dS_sum(n_, jacobian ? s : 0);
     for (Index k = 0; k < steps; ++k) {
+      if (k % kSignalInterval == 0) check_signals();  // Ctrl-C stops a long integration
       dx_sum.setZero();
       if (jacobian) dS_sum.setZero();
       for (Index i = 0; i < stages; ++i) {
@@ -305,7 +307,10 @@ class Kernel {
   // tau samples or None, function evaluations, message or None when it failed).
   py::tuple resimulate(const Matrix& C, int basis_kind, const Vector& basis_params, double T, const Vector& x0,
                        double rtol, double atol, const Vector& samples, const Matrix& A, const Vector& Bw,
-                       const Vector& Cn, const Vector& E3, const Vector& E5, const Matrix& D, bool torque) {
+                       const Vector& Cn, const Vector& E3, const Vector& E5, const Matrix& D, bool torque,
+                       long max_steps, double max_seconds) {
+    const auto started = std::chrono::steady_clock::now();
+    long taken = 0;  // step attempts, accepted or rejected, against max_steps
     const Index stages = Bw.size();      // 12
     const Index extended = Cn.size();    // 16
     const Index nf = C.cols();
@@ -347,6 +352,12 @@ class Kernel {
       double h = 0.0, t_new = 0.0;
       while (!accepted) {
         if (h_abs < min_step) return failed(X, "required step size is less than spacing between numbers", nfev);
+        if (++taken > max_steps) return failed(X, "step budget exceeded", nfev);
+        if (taken % kSignalInterval == 0) {
+          check_signals();
+          const std::chrono::duration<double> spent = std::chrono::steady_clock::now() - started;
+          if (spent.count() > max_seconds) return failed(X, "time budget exceeded", nfev);
+        }
         h = h_abs;
         t_new = t + h;
         if (t_new > T) t_new = T;
@@ -428,6 +439,12 @@ class Kernel {
   }
 
  private:
+  // Step or stage loops look for a pending Ctrl-C (Python's signal handler) this often.
+  static constexpr Index kSignalInterval = 256;
+  static void check_signals() {
+    if (PyErr_CheckSignals() != 0) throw py::error_already_set();
+  }
+
   static py::tuple failed(const Matrix& X, const char* message, long nfev) {
     return py::make_tuple(X, py::none(), py::none(), nfev, std::string(message));
   }

@@ -10,13 +10,16 @@ the feedback law (3)).  This report, not the penalty, tells whether a plan is re
 
 from __future__ import annotations
 
+import time
 from typing import NamedTuple
 
 import numpy as np
 from scipy.integrate import solve_ivp
 from scipy.integrate._ivp import dop853_coefficients
 
+from . import limits
 from .constraints import Bound
+from .errors import ProblemError
 
 #: Tolerances of the re-simulation, well below the planner's default tolerance.
 RTOL = 1e-11
@@ -101,6 +104,21 @@ class _NotFinite(Exception):
     """The re-simulated motion left the finite numbers."""
 
 
+class _OverBudget(Exception):
+    """The re-simulation needs more steps or time than its budget."""
+
+
+#: Right-hand side evaluations of one DOP853 step (12 stages; the budget counts them on scipy's path).
+_EVALUATIONS_PER_STEP = 12
+#: The compiled re-simulation's budget codes, in words.
+BUDGET_MESSAGES = {
+    "step budget exceeded": f"the re-simulation needs more than {limits.RESIMULATION_STEPS} adaptive steps "
+                            "(the motion is too fast or too violent to verify): not verified",
+    "time budget exceeded": f"the re-simulation takes longer than {limits.RESIMULATION_SECONDS:g} s "
+                            "(the motion is too fast or too violent to verify): not verified",
+}
+
+
 def verify(problem, lam: np.ndarray, method: str = "auto") -> Verification:
     """Re-simulate ``problem`` under parameters ``lam`` with DOP853 and measure it.
 
@@ -112,10 +130,20 @@ def verify(problem, lam: np.ndarray, method: str = "auto") -> Verification:
             ``auto``: compiled where the kernel is built, the problem's ``solver.kernel`` allows
             it and the basis has a compiled form; else scipy.
     """
-    if method not in ("auto", "scipy", "compiled"):
-        raise ValueError(f"method must be auto, scipy or compiled, got {method!r}")
+    from .problem import Problem
+
+    if not isinstance(problem, Problem):
+        raise ProblemError.of("problem", problem, "must be a uaplan.Problem (a task's is task.problem)")
+    if not isinstance(method, str) or method not in ("auto", "scipy", "compiled"):
+        raise ProblemError.of("method", method, "must be auto, scipy or compiled")
     system, basis, m = problem.system, problem.basis, problem.robot.m
-    coefficients = np.asarray(lam, float).reshape(m, basis.n_functions)
+    try:
+        lam = np.asarray(lam, float)
+    except (TypeError, ValueError):
+        raise ProblemError.of("lam", lam, f"must be {problem.parameter_size} numbers") from None
+    if lam.shape != (problem.parameter_size,):
+        raise ProblemError.of("lam", lam, f"must have shape ({problem.parameter_size},), got {lam.shape}")
+    coefficients = lam.reshape(m, basis.n_functions)
     T = problem.horizon
     t = np.linspace(0.0, T, max(SAMPLES, int(SAMPLES * T)))
     if not np.all(np.isfinite(coefficients)):
@@ -123,7 +151,7 @@ def verify(problem, lam: np.ndarray, method: str = "auto") -> Verification:
     needs_torque = any(b.kind == "torque" for b in problem.bounds)
     kernel = None if method == "scipy" else _compiled(problem)
     if method == "compiled" and kernel is None:
-        raise ValueError("the compiled re-simulation is not available for this problem")
+        raise ProblemError.of("method", method, "the compiled re-simulation is not available for this problem")
     tau = None
     if kernel is not None:
         kind, params = basis.compiled_spec()
@@ -131,12 +159,22 @@ def verify(problem, lam: np.ndarray, method: str = "auto") -> Verification:
         with np.errstate(all="ignore"):
             x, end, tau, _, failure = kernel.resimulate(
                 coefficients, kind, np.asarray(params, float), T, np.asarray(problem.start, float), RTOL, ATOL, t,
-                c.A, c.B, c.C, c.E3, c.E5, c.D, needs_torque)
+                c.A, c.B, c.C, c.E3, c.E5, c.D, needs_torque, limits.RESIMULATION_STEPS,
+                limits.RESIMULATION_SECONDS)
+        failure = BUDGET_MESSAGES.get(failure, failure)
         message = failure or "compiled DOP853 (scipy's algorithm) reached the horizon"
         if failure is None and not _spot_check(kernel, system, x, basis.values(t[SPOT_CHECKS]) @ coefficients.T):
             kernel = None  # the compiled model disagrees with the Python one: trust scipy on the latter
     if kernel is None:
+        started, calls = time.monotonic(), [0]
+
         def rhs(time_, state):
+            calls[0] += 1
+            if calls[0] % 256 == 0:
+                if calls[0] > _EVALUATIONS_PER_STEP * limits.RESIMULATION_STEPS:
+                    raise _OverBudget(BUDGET_MESSAGES["step budget exceeded"])
+                if time.monotonic() - started > limits.RESIMULATION_SECONDS:
+                    raise _OverBudget(BUDGET_MESSAGES["time budget exceeded"])
             derivative = system.dynamics(state, coefficients @ basis.values(time_))
             if not np.all(np.isfinite(derivative)):
                 raise _NotFinite  # scipy's step control would shrink the step forever on NaN
@@ -148,6 +186,8 @@ def verify(problem, lam: np.ndarray, method: str = "auto") -> Verification:
                                 dense_output=True)
         except _NotFinite:
             failure = message = "the motion is not finite"
+        except _OverBudget as e:
+            failure = message = str(e)
         else:
             failure = None if sol.success and np.all(np.isfinite(sol.y[:, -1])) else sol.message
             message = sol.message
