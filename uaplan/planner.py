@@ -59,7 +59,8 @@ from typing import Callable, NamedTuple
 import numpy as np
 
 from .end_point_map import Trajectory
-from .errors import ModelError
+from . import limits
+from .errors import ControllabilityError, ModelError, ProblemError
 from .goals import StateGoal
 from .integrators import INTEGRATORS
 from .problem import Problem
@@ -102,6 +103,10 @@ class Iteration(NamedTuple):
         trials: End-point evaluations the step search needed.
         bound_margin: Smallest distance to a bound on the integration grid (torques on 101 of its
             points; negative when violated; ``inf`` without bounds).
+        phase: ``"single shooting"`` or ``"multiple shooting"``.
+        restart: True for the report of a new start (single shooting from lambda0 after
+            multiple shooting gave up, or a refined grid); it takes no step, so ``iteration``
+            repeats the count of steps taken before it.
     """
 
     iteration: int
@@ -111,6 +116,8 @@ class Iteration(NamedTuple):
     step: float
     trials: int
     bound_margin: float
+    phase: str = "single shooting"
+    restart: bool = False
 
 
 class ImbalancedJacobianPlanner:
@@ -133,6 +140,7 @@ class ImbalancedJacobianPlanner:
         self._target = self.settings.penalty_target * self.settings.tolerance
         self._first_trial_taken = True
         self._previous_norm = math.inf
+        self._steps_taken = 0  # numbers the reports: iterations are steps taken
 
     # ----------------------------------------------------------------------------------------
     def error(self, evaluation: ShootingEvaluation) -> np.ndarray:
@@ -167,8 +175,14 @@ class ImbalancedJacobianPlanner:
         return d
 
     # ----------------------------------------------------------------------------------------
-    def _search(self, shooting, z, d, alpha, current, best):
+    def _search(self, shooting, z, d, alpha, current, best, rows):
         """Step search: (alpha, evaluation, error, norm, downhill, trials), or None when stalled.
+
+        A trial is judged on the rows of e that the direction was computed from (the first
+        ``rows``; ``current`` is their norm at z): while the penalty row is left out of J (the
+        bounds far), a trial is not refused for what the penalty says of it, so that a bound
+        whose penalty is negligible does not constrain the step; the report and the
+        convergence test use the whole e.
 
         Trials are integrated with the sensitivities only while the first trial tends to be
         taken (then the accepted trial already carries its Jacobian); while trials tend to fail,
@@ -186,10 +200,11 @@ class ImbalancedJacobianPlanner:
             if candidate.finite:
                 e = self.error(candidate)
                 norm = float(np.linalg.norm(e))
-                if norm < current:
+                merit = norm if rows >= e.size else float(np.linalg.norm(e[:rows]))
+                if merit < current:
                     found = (trial, candidate, e, norm, True)
                     break
-                if fallback is None and norm <= UPHILL_FACTOR * best:
+                if fallback is None and merit <= UPHILL_FACTOR * best:
                     fallback = (trial, candidate, e, norm, False)
             trial *= 0.5
             if fallback is not None and trial < alpha * MONOTONE_REACH:
@@ -220,9 +235,10 @@ class ImbalancedJacobianPlanner:
         settings = self.settings
         e = self.error(evaluation)
         norm = float(np.linalg.norm(e))
+        phase = "multiple shooting" if shooting is self.shooting_map else "single shooting"
         if not history or restart:
             history.append((norm, 0.0))
-            self._report(len(history) - 1, norm, evaluation, 0.0, 1)
+            self._report(self._steps_taken, norm, evaluation, 0.0, 1, phase, restart=bool(restart))
         alpha, best = settings.gamma, norm
         self._first_trial_taken = True
         self._previous_norm = math.inf
@@ -232,17 +248,21 @@ class ImbalancedJacobianPlanner:
                 return Status.CONVERGED, z, evaluation
             if patience is not None and progressed >= patience:
                 return Status.STALLED, z, evaluation
-            d = self.direction(self.jacobian(evaluation), e)
-            found = self._search(shooting, z, d, alpha, norm, best)
+            J = self.jacobian(evaluation)
+            d = self.direction(J, e)
+            rows = J.shape[0]
+            current = norm if rows >= e.size else float(np.linalg.norm(e[:rows]))
+            found = self._search(shooting, z, d, alpha, current, best, rows)
             if found is None:
                 return Status.STALLED, z, evaluation
             self._previous_norm = norm
             alpha, evaluation, e, norm, downhill, trials = found
             z = z + alpha * d
             history.append((norm, alpha))
+            self._steps_taken += 1
             progressed = 0 if norm < (1.0 - PROGRESS) * best else progressed + 1
             best = min(best, norm)
-            self._report(len(history) - 1, norm, evaluation, alpha, trials)
+            self._report(self._steps_taken, norm, evaluation, alpha, trials, phase)
             alpha = min(2.0 * alpha, settings.max_step) if downhill else 0.5 * alpha
         return (Status.CONVERGED if norm <= settings.tolerance else Status.MAX_ITERATIONS), z, evaluation
 
@@ -300,13 +320,15 @@ class ImbalancedJacobianPlanner:
         return PlanResult.build(problem, lam, evaluation.trajectory, status, norms, steps, elapsed,
                                 verify(problem, lam))
 
-    def _report(self, iteration: int, norm: float, evaluation: ShootingEvaluation, alpha: float, trials: int) -> None:
+    def _report(self, iteration: int, norm: float, evaluation: ShootingEvaluation, alpha: float, trials: int,
+                phase: str, restart: bool = False) -> None:
         if self.callback is not None:
             end_point_error = float(np.linalg.norm(self.problem.target.error(evaluation.final_state)))
             trajectory = evaluation.trajectory
             margin = min((b.margin(self._bounded_values(b, trajectory)) for b in self.problem.bounds),
                          default=math.inf)
-            self.callback(Iteration(iteration, norm, end_point_error, evaluation.penalty, alpha, trials, margin))
+            self.callback(Iteration(iteration, norm, end_point_error, evaluation.penalty, alpha, trials, margin,
+                                    phase, restart))
 
     #: Grid points at which the progress report evaluates torques (they cost a dynamics call each).
     _TORQUE_SAMPLES = 101
@@ -343,11 +365,14 @@ def check_gram_rank(problem: Problem, jacobian: np.ndarray, end_point: np.ndarra
         weight = np.linalg.norm(lost_directions, axis=1)  # how much of each component is lost
         lost = [labels[i] for i in range(n) if weight[i] > 0.3]
         names = sorted({label.split(".")[0] for label in lost})
-        raise ModelError(
+        steps = problem.settings.steps
+        coarse = (f"; the grid of {steps} steps may be too coarse for the basis (raise solver.steps)"
+                  if steps < 10 * problem.basis.n_functions else "")
+        raise ControllabilityError(
             f"{problem.robot.source}: the Gram matrix (9) along lambda0 has rank {rank} of {n}: the inertial "
             f"coupling cannot move {', '.join(lost)} ({', '.join(names)}) from this start; "
-            "check the passive joints' axes and masses, or try another control.initial, basis or horizon"
-        )
+            f"check the passive joints' axes and masses, or try another control.initial, basis or horizon{coarse}",
+            rank, n, lost)
 
 
 def initial_guesses(problem: Problem, count: int, seed: int = 0) -> list[np.ndarray]:
@@ -355,12 +380,19 @@ def initial_guesses(problem: Problem, count: int, seed: int = 0) -> list[np.ndar
 
     Each random guess adds normal noise, scaled like lambda0 (at least 1), to every coefficient.
     """
-    if isinstance(count, bool) or not isinstance(count, (int, np.integer)) or count < 1:
-        raise ValueError(f"restarts must be a positive integer, got {count!r}")
+    if isinstance(count, bool) or not isinstance(count, (int, np.integer)) or not 1 <= count <= limits.RESTARTS:
+        raise ProblemError(f"restarts must be a positive integer of at most {limits.RESTARTS}, got {count!r}",
+                           "restarts", count, f"must be a positive integer of at most {limits.RESTARTS}")
+    if isinstance(seed, bool) or not isinstance(seed, (int, np.integer)) or not 0 <= seed <= limits.SEED:
+        raise ProblemError.of("seed", seed, f"must be an integer in [0, {limits.SEED}]")
     rng = np.random.default_rng(seed)
     base = np.asarray(problem.initial, float)
     scale = max(1.0, float(np.abs(base).max()))
     return [base] + [base + scale * rng.standard_normal(base.size) for _ in range(count - 1)]
+
+
+#: A refinement must at least halve the missed terminal error to be followed by another.
+REFINE_PROGRESS = 0.5
 
 
 def solve_refining(problem: Problem, callback: Callable[[Iteration], None] | None = None,
@@ -373,25 +405,35 @@ def solve_refining(problem: Problem, callback: Callable[[Iteration], None] | Non
 
     A missed goal is the grid's discretization error e ~ h^p (p the integrator's order), so the
     steps grow by (e / (REFINE_AIM tolerance))^(1/p), at least 2 and at most 16 times; a crossed
-    bound alone doubles them.  ``on_refine`` is called with (new steps, the unverified result)
-    before each refinement.
+    bound alone doubles them.  Refinement stops when it stops helping: when a refined grid did
+    not lower the missed error by ``REFINE_PROGRESS`` (the re-simulation's own error floor, or a
+    bound the penalty target lets the plan touch), or when the grid would exceed
+    :data:`uaplan.limits.STEPS`.  ``on_refine`` is called with (new steps, the unverified
+    result) before each refinement.
     """
     result = ImbalancedJacobianPlanner(problem, callback).solve()
     norms, steps, elapsed, done = [result.error_norms], [result.step_sizes], result.elapsed, 0
+    previous = math.inf
     while result.status is Status.UNVERIFIED and done < problem.settings.refinements:
-        done += 1
         settings = problem.settings
         missed = result.verification.terminal_error
+        if not missed < REFINE_PROGRESS * previous:
+            break  # the last refinement did not help: the next would not either
         factor = 2.0
         if math.isfinite(missed) and missed > settings.tolerance:
             order = INTEGRATORS[settings.integrator].order
             factor = min(16.0, max(2.0, (missed / (REFINE_AIM * settings.tolerance)) ** (1.0 / order)))
-        problem = replace(problem.with_settings(steps=math.ceil(factor * settings.steps), segments=1),
-                          initial=result.lam)
+        refined = math.ceil(factor * settings.steps)
+        if refined > limits.STEPS:
+            break
+        previous = missed
+        done += 1
+        problem = replace(problem.with_settings(steps=refined, segments=1), initial=result.lam)
         if on_refine is not None:
             on_refine(problem.settings.steps, result)
-        offset = sum(len(n) for n in norms)
-        numbered = None if callback is None else (lambda it, k=offset: callback(it._replace(iteration=it.iteration + k)))
+        offset = sum(int(np.count_nonzero(s)) for s in steps)  # reports count steps taken
+        numbered = None if callback is None else (
+            lambda it, k=offset: callback(it._replace(iteration=it.iteration + k, restart=it.restart or it.step == 0)))
         result = ImbalancedJacobianPlanner(problem, numbered).solve()
         norms.append(result.error_norms)
         steps.append(result.step_sizes)
@@ -426,10 +468,19 @@ def plan(
 
     Returns:
         The :class:`~uaplan.result.PlanResult` (of the first verified attempt, else of the one
-        with the smallest final error); ``result.attempts`` says how many were tried.
+        with the smallest final error); ``result.attempts`` says how many were tried, and
+        ``total_iterations`` and ``total_elapsed`` what all of them took.
     """
-    results = []
-    for attempt, guess in enumerate(initial_guesses(problem, restarts, seed), start=1):
+    if not isinstance(problem, Problem):
+        hint = "; a task's problem is task.problem" if hasattr(problem, "problem") else ""
+        raise ProblemError.of("problem", problem, f"must be a uaplan.Problem{hint}")
+    for name, hook in (("callback", callback), ("on_attempt", on_attempt), ("on_refine", on_refine)):
+        if hook is not None and not callable(hook):
+            raise ProblemError.of(name, hook, "must be callable or None")
+    guesses = initial_guesses(problem, restarts, seed)
+    started = time.perf_counter()
+    results, iterations = [], 0
+    for attempt, guess in enumerate(guesses, start=1):
         trial = problem if attempt == 1 else replace(problem, initial=guess)
         try:
             result = solve_refining(trial, callback, on_refine)
@@ -437,11 +488,13 @@ def plan(
             if attempt == 1:
                 raise  # the task's own lambda0 is singular: refused
             continue  # a singular random guess: try the next one
-        result = replace(result, attempts=attempt)
+        iterations += result.iterations
+        result = replace(result, attempts=attempt, total_iterations=iterations,
+                         total_elapsed=time.perf_counter() - started)
         if on_attempt is not None:
             on_attempt(attempt, result)
         if result.success:
             return result
         results.append(result)
     best = min(results, key=lambda r: r.error_norms[-1] if r.error_norms.size else math.inf)
-    return replace(best, attempts=attempt)
+    return replace(best, attempts=attempt, total_iterations=iterations, total_elapsed=time.perf_counter() - started)
