@@ -108,11 +108,14 @@ class Progress:
     def __init__(self, stream=None):
         self.stream = stream or sys.stdout
         self.live = hasattr(self.stream, "isatty") and self.stream.isatty()
+        self._open = False  # a live line waits for its newline
+        self._phase = None
 
     def __call__(self, it: Iteration) -> None:
-        if it.restart:
+        if it.restart and self._phase is not None and it.phase != self._phase:
             self.close()
-            self.stream.write(f"{it.phase} from here, after {it.iteration} iterations:\n")
+            self.stream.write(f"{self._phase} gave up after {it.iteration} iterations: {it.phase} from lambda0\n")
+        self._phase = it.phase
         margin = "" if math.isinf(it.bound_margin) else f"  margin {it.bound_margin:+.4f}"
         line = (
             f"iter {it.iteration:4d}  |e| {it.error_norm:.3e}  end-point {it.end_point_error:.3e}  "
@@ -120,14 +123,16 @@ class Progress:
         )
         if self.live:
             self.stream.write("\r\033[K" + line)
+            self._open = True
         else:
             self.stream.write(line + "\n")
         self.stream.flush()
 
     def close(self) -> None:
-        if self.live:
+        if self.live and self._open:
             self.stream.write("\n")
             self.stream.flush()
+            self._open = False
 
 
 def _inputs(task: Task, *others: str) -> list[str]:

@@ -53,7 +53,7 @@ class Bound:
             raise ProblemError(f"bound {shorten(self.label)}: kind {reason}, got {shorten(self.kind)}", "kind",
                                self.kind, reason)
         if isinstance(self.index, bool) or not isinstance(self.index, (int, np.integer)) or self.index < 0:
-            raise ProblemError.of("index", self.index, f"bound {self.label!r}: must be an integer >= 0")
+            raise ProblemError.of("index", self.index, f"bound {shorten(self.label)}: must be an integer >= 0")
         if not isinstance(self.label, str):
             raise ProblemError.of("label", self.label, "must be a string")
         for name, none in (("lower", -math.inf), ("upper", math.inf)):
@@ -61,14 +61,16 @@ class Bound:
             if value is None:  # no limit on that side
                 value = none
             if isinstance(value, bool) or not isinstance(value, (int, float, np.integer, np.floating)):
-                raise ProblemError.of(name, value, f"bound {self.label!r}: must be a number (or None for no limit)")
+                raise ProblemError.of(name, value, f"bound {shorten(self.label)}: must be a number (or None for no limit)")
             if math.isnan(value):
-                raise ProblemError.of(name, value, f"bound {self.label!r}: NaN limit")
+                raise ProblemError.of(name, value, f"bound {shorten(self.label)}: NaN limit")
             object.__setattr__(self, name, float(value))
+        if self.lower == -math.inf and self.upper == math.inf:
+            raise ProblemError.of("lower", self.lower, f"bound {shorten(self.label)}: needs a lower or an upper limit")
         if not self.lower < self.upper:
             raise ProblemError.of(
                 "lower", self.lower,
-                f"bound {self.label!r}: lower must be < upper, got lower={self.lower}, upper={self.upper}")
+                f"bound {shorten(self.label)}: lower must be < upper, got lower={self.lower}, upper={self.upper}")
 
     def values(self, x: np.ndarray, u: np.ndarray | None, tau: np.ndarray | None = None) -> np.ndarray:
         """The bounded quantity along a motion: states x (K, 2n), controls u (K, m), torques tau."""
@@ -77,7 +79,7 @@ class Bound:
         if self.kind == "control":
             return np.asarray(u)[..., self.index]
         if tau is None:
-            raise ValueError(f"bound {self.label!r} needs the torques")
+            raise ValueError(f"bound {shorten(self.label)} needs the torques")
         return np.asarray(tau)[..., self.index]
 
     def violation(self, values: np.ndarray) -> float:

@@ -39,6 +39,17 @@ def shorten(value: Any) -> str:
     return text if len(text) <= SHOWN_LENGTH else text[: SHOWN_LENGTH - 3] + "..."
 
 
+def shorten_text(text: str, length: int = 300) -> str:
+    """A message of a third party (YAML, urdfdom), cut to ``length`` characters."""
+    return text if len(text) <= length else text[: length - 3] + "..."
+
+
+def shown_path(path: Any, length: int = 160) -> str:
+    """A path for a message: whole when short, its start and end around "..." when long."""
+    text = str(path)
+    return text if len(text) <= length else text[: length // 3] + "..." + text[-(2 * length // 3 - 3):]
+
+
 class UaplanError(Exception):
     """Base class of every error raised by uaplan."""
 

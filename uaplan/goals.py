@@ -18,7 +18,7 @@ import numpy as np
 import numpy.typing as npt
 import pinocchio as pin
 
-from .errors import ModelError
+from .errors import ModelError, shorten, shown_path
 from .robot import Robot
 
 AXES = "xyz"
@@ -65,6 +65,9 @@ class StateGoal(Goal):
     def nominal_state(self) -> np.ndarray:
         return self.state
 
+    def __repr__(self) -> str:
+        return f"StateGoal({self.state.tolist()})"
+
     def error(self, x: np.ndarray) -> np.ndarray:
         return np.asarray(x, float) - self.state
 
@@ -108,14 +111,14 @@ class FrameGoal(Goal):
             raise ModelError.of("frame", frame, "must be the name of a frame (a URDF link or joint)")
         if not model.existFrame(frame):
             names = sorted({f.name for f in model.frames if f.name != "universe"})
-            raise ModelError(f"{robot.source}: no frame {frame!r} (frames: {', '.join(names)})", "frame", frame)
+            raise ModelError(f"{shown_path(robot.source)}: no frame {shorten(frame)} (frames: {', '.join(names)})", "frame", frame)
         if not isinstance(axes, str) or not axes or any(a not in AXES for a in axes) or len(set(axes)) != len(axes):
-            raise ModelError(f"axes must be distinct world axes among x, y, z (e.g. 'xz'), got {axes!r}", "axes", axes)
+            raise ModelError(f"axes must be distinct world axes among x, y, z (e.g. 'xz'), got {shorten(axes)}", "axes", axes)
         if isinstance(rest, str):
             rest = [rest]
         for i, name in enumerate(rest):
             if name not in robot.joint_names:
-                raise ModelError(f"{robot.source}: joint {name!r} to be at rest is not in the model "
+                raise ModelError(f"{shown_path(robot.source)}: joint {shorten(name)} to be at rest is not in the model "
                                  f"(joints: {', '.join(robot.joint_names)})", f"rest[{i}]", name)
         self.robot = robot
         self.frame = frame

@@ -12,7 +12,7 @@ import weakref
 
 import numpy as np
 
-from .errors import UaplanError
+from .errors import UaplanError, shorten
 
 try:
     from . import _kernel
@@ -73,7 +73,7 @@ _BUILT: "weakref.WeakKeyDictionary" = weakref.WeakKeyDictionary()
 def select(robot, kernel: str):
     """The compiled kernel object for ``kernel`` = auto/compiled, or None for the Python one."""
     if kernel not in KERNELS:
-        raise UaplanError(f"kernel must be one of {', '.join(KERNELS)}, got {kernel!r}")
+        raise UaplanError(f"kernel must be one of {', '.join(KERNELS)}, got {shorten(kernel)}")
     if kernel == "python":
         return None
     if robot not in _BUILT:

@@ -19,7 +19,7 @@ import stat
 import tempfile
 from typing import BinaryIO, Callable, Iterable, Sequence
 
-from .errors import OutputError
+from .errors import OutputError, shown_path
 
 
 def _kind(mode: int) -> str:
@@ -72,9 +72,9 @@ def check_output_file(option: str, path: "str | os.PathLike[str]", inputs: Itera
         raise OutputError(option, path, f"is {_kind(info.st_mode)}; uaplan writes only regular files")
     directory = os.path.dirname(target)
     if not os.path.isdir(directory):
-        raise OutputError(option, path, f"directory {directory!r} does not exist")
+        raise OutputError(option, path, f"directory {shown_path(directory)} does not exist")
     if not os.access(directory, os.W_OK | os.X_OK):
-        raise OutputError(option, path, f"directory {directory!r} is not writable")
+        raise OutputError(option, path, f"directory {shown_path(directory)} is not writable")
     if info is not None and not os.access(target, os.W_OK):
         raise OutputError(option, path, "is not writable")
     return target
@@ -96,9 +96,9 @@ def check_output_directory(option: str, path: "str | os.PathLike[str]", names: S
         return target
     parent = os.path.dirname(target)
     if not os.path.isdir(parent):
-        raise OutputError(option, path, f"directory {parent!r} does not exist")
+        raise OutputError(option, path, f"directory {shown_path(parent)} does not exist")
     if not os.access(parent, os.W_OK | os.X_OK):
-        raise OutputError(option, path, f"directory {parent!r} is not writable")
+        raise OutputError(option, path, f"directory {shown_path(parent)} is not writable")
     return target
 
 

@@ -60,7 +60,7 @@ import numpy as np
 
 from .end_point_map import Trajectory
 from . import limits
-from .errors import ControllabilityError, ModelError, ProblemError
+from .errors import ControllabilityError, ModelError, ProblemError, shorten, shown_path
 from .goals import StateGoal
 from .integrators import INTEGRATORS
 from .problem import Problem
@@ -369,7 +369,7 @@ def check_gram_rank(problem: Problem, jacobian: np.ndarray, end_point: np.ndarra
         coarse = (f"; the grid of {steps} steps may be too coarse for the basis (raise solver.steps)"
                   if steps < 10 * problem.basis.n_functions else "")
         raise ControllabilityError(
-            f"{problem.robot.source}: the Gram matrix (9) along lambda0 has rank {rank} of {n}: the inertial "
+            f"{shown_path(problem.robot.source)}: the Gram matrix (9) along lambda0 has rank {rank} of {n}: the inertial "
             f"coupling cannot move {', '.join(lost)} ({', '.join(names)}) from this start; "
             f"check the passive joints' axes and masses, or try another control.initial, basis or horizon{coarse}",
             rank, n, lost)
@@ -381,7 +381,7 @@ def initial_guesses(problem: Problem, count: int, seed: int = 0) -> list[np.ndar
     Each random guess adds normal noise, scaled like lambda0 (at least 1), to every coefficient.
     """
     if isinstance(count, bool) or not isinstance(count, (int, np.integer)) or not 1 <= count <= limits.RESTARTS:
-        raise ProblemError(f"restarts must be a positive integer of at most {limits.RESTARTS}, got {count!r}",
+        raise ProblemError(f"restarts must be a positive integer of at most {limits.RESTARTS}, got {shorten(count)}",
                            "restarts", count, f"must be a positive integer of at most {limits.RESTARTS}")
     if isinstance(seed, bool) or not isinstance(seed, (int, np.integer)) or not 0 <= seed <= limits.SEED:
         raise ProblemError.of("seed", seed, f"must be an integer in [0, {limits.SEED}]")

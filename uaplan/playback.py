@@ -16,7 +16,7 @@ from typing import NamedTuple
 import numpy as np
 import pinocchio as pin
 
-from .errors import ModelError
+from .errors import ModelError, shorten, shorten_text, shown_path
 from .goals import StateGoal
 from .outputs import check_output_file, write_text_atomically
 from .problem import Problem
@@ -58,12 +58,12 @@ def geometry_models(urdf: str):
         try:
             _, collision_model, visual_model = pin.buildModelsFromUrdf(path, package_dirs=package_dirs)
         except Exception as e:
-            detail = "; ".join(printed[:2]) or str(e)
-            raise ModelError(f"visual geometry of {urdf!r} could not be loaded: {detail}") from e
+            detail = shorten_text("; ".join(printed[:2]) or str(e))
+            raise ModelError(f"visual geometry of {shown_path(urdf)} could not be loaded: {detail}") from e
     for geometry in visual_model.geometryObjects:
         mesh = getattr(geometry, "meshPath", "")
         if mesh and not os.path.isfile(mesh) and not mesh.startswith(("BOX", "SPHERE", "CYLINDER", "CAPSULE")):
-            raise ModelError(f"visual geometry of {urdf!r}: mesh {mesh!r} of {geometry.name!r} does not exist")
+            raise ModelError(f"visual geometry of {shown_path(urdf)}: mesh {shown_path(mesh)} of {shorten(geometry.name)} does not exist")
     return collision_model, visual_model
 
 
@@ -82,7 +82,7 @@ def mesh_geometry(path: str, scale=None):
     vertices = np.asarray(mesh.vertices, dtype=float)
     faces = np.asarray(mesh.faces, dtype=np.uint32)
     if vertices.size == 0 or faces.size == 0:
-        raise ModelError(f"mesh {path!r} holds no triangles")
+        raise ModelError(f"mesh {shorten(path)} holds no triangles")
     return g.TriangularMeshGeometry(vertices, faces)
 
 

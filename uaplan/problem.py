@@ -18,7 +18,7 @@ from .constraints import Bound, Penalty
 from .control_system import ControlSystem
 from .end_point_map import EndPointMap
 from . import limits
-from .errors import ProblemError
+from .errors import ProblemError, shorten
 from .goals import Goal, StateGoal
 from .integrators import INTEGRATORS
 from .kernel import KERNELS, compiled_available
@@ -76,7 +76,7 @@ class SolverSettings:
                       and math.isfinite(value) and low <= value <= high)
                 what = "a number"
             if not ok:
-                interval = f"[{low:g}, {high:g}]" if low > 0 or integer else f"(0, {high:g}]"
+                interval = f"[{low:g}, {high:g}]" if low > tiny or integer else f"(0, {high:g}]"
                 raise ProblemError.of(name, value, f"must be {what} in {interval}")
 
         tiny = 5e-324  # the positive numbers: > 0
@@ -157,7 +157,7 @@ class Problem:
             goal_robot = getattr(self.goal, "robot", self.robot)
             if goal_robot.state_dim != n or goal_robot.joint_names != self.robot.joint_names:
                 raise ProblemError.of("goal", self.goal,
-                                      f"is defined on another robot ({goal_robot!r}, not {self.robot!r})")
+                                      f"is defined on another robot ({shorten(goal_robot)}, not {shorten(self.robot)})")
         else:
             self.goal = self._state("goal", self.goal, n)
             self.target = StateGoal(self.robot, self.goal)
@@ -194,7 +194,7 @@ class Problem:
         steps, functions = self.settings.steps, self.basis.n_functions
         if steps < functions:
             raise ProblemError.of("settings.steps", steps, f"must be at least the {functions} basis functions of "
-                                                           f"{self.basis!r}: a coarser grid does not see the control")
+                                                           f"{shorten(self.basis)}: a coarser grid does not see the control")
         table = steps * INTEGRATORS[self.settings.integrator].stages * functions
         if table > limits.GRID_TABLE:
             raise ProblemError.of("settings.steps", steps,

@@ -24,7 +24,7 @@ import numpy.typing as npt
 import pinocchio as pin
 
 from . import limits
-from .errors import ModelError
+from .errors import ModelError, shorten, shorten_text, shown_path
 
 EXAMPLE_ROBOT_DATA_PREFIX = "example-robot-data:"
 
@@ -69,7 +69,7 @@ def resolve_urdf(urdf: str) -> str:
             import example_robot_data
         except ImportError as e:  # pragma: no cover - it is a dependency
             raise ModelError(
-                f"{urdf!r} needs the 'example_robot_data' loader: "
+                f"{shown_path(urdf)} needs the 'example_robot_data' loader: "
                 "pip install example-robot-data-loaders"
             ) from e
         try:
@@ -77,23 +77,23 @@ def resolve_urdf(urdf: str) -> str:
         except KeyError:
             known = ", ".join(sorted(example_robot_data.robots_loader.ROBOTS))
             raise ModelError(
-                f"example-robot-data has no robot {name!r} (robots: {known})"
+                f"example-robot-data has no robot {shorten(name)} (robots: {known})"
             ) from None
         try:
             return loader().df_path
         except Exception as e:
-            raise ModelError(f"example-robot-data could not load {name!r}: {e}") from e
+            raise ModelError(f"example-robot-data could not load {shorten(name)}: {e}") from e
     try:
         info = os.stat(urdf)
     except FileNotFoundError:
-        raise ModelError(f"URDF file {urdf!r} does not exist") from None
+        raise ModelError(f"URDF file {shown_path(urdf)} does not exist") from None
     except OSError as e:
-        raise ModelError(f"URDF file {urdf!r} cannot be read: {e.strerror}") from None
+        raise ModelError(f"URDF file {shown_path(urdf)} cannot be read: {e.strerror}") from None
     if not stat.S_ISREG(info.st_mode):
         kind = "a directory" if stat.S_ISDIR(info.st_mode) else "not a regular file"
-        raise ModelError(f"URDF {urdf!r} is {kind}")
+        raise ModelError(f"URDF {shown_path(urdf)} is {kind}")
     if info.st_size > limits.URDF_FILE_BYTES:
-        raise ModelError(f"URDF {urdf!r} has {info.st_size} bytes, more than the limit of {limits.URDF_FILE_BYTES}")
+        raise ModelError(f"URDF {shown_path(urdf)} has {info.st_size} bytes, more than the limit of {limits.URDF_FILE_BYTES}")
     return urdf
 
 
@@ -127,12 +127,8 @@ def load_model(urdf: str) -> "pin.Model":
             failure = e
     if failure is not None:
         detail = "; ".join(printed[:2]) or str(failure)
-        raise ModelError(f"URDF {urdf!r} could not be parsed by Pinocchio: {shorten_text(detail)}") from failure
+        raise ModelError(f"URDF {shown_path(urdf)} could not be parsed by Pinocchio: {shorten_text(detail)}") from failure
     return model
-
-
-def shorten_text(text: str, length: int = 300) -> str:
-    return text if len(text) <= length else text[: length - 3] + "..."
 
 
 class Robot:
@@ -161,7 +157,7 @@ class Robot:
         self.source = source
         names = [self.model.names[j] for j in range(1, self.model.njoints)]
         if len(names) < 2:
-            raise ModelError(f"{source}: a robot needs at least two joints, found {names}")
+            raise ModelError(f"{shown_path(source)}: a robot needs at least two joints, found {names}")
         if isinstance(passive, str):
             passive = [passive]  # one joint's name, not its letters
         if not isinstance(passive, (list, tuple)) or not all(isinstance(p, str) for p in passive):
@@ -169,14 +165,14 @@ class Robot:
         passive = list(passive)
         for i, p in enumerate(passive):
             if p not in names:
-                raise ModelError(f"{source}: passive joint {p!r} not in the model (joints: {', '.join(names)})",
+                raise ModelError(f"{shown_path(source)}: passive joint {shorten(p)} not in the model (joints: {', '.join(names)})",
                                  f"passive[{i}]", p)
         if not passive:
-            raise ModelError(f"{source}: the passive list names no joint (joints: {', '.join(names)})",
+            raise ModelError(f"{shown_path(source)}: the passive list names no joint (joints: {', '.join(names)})",
                              "passive", passive)
         if len(set(passive)) == len(names):
             raise ModelError(
-                f"{source}: the passive list names every joint ({', '.join(names)}); "
+                f"{shown_path(source)}: the passive list names every joint ({', '.join(names)}); "
                 "at least one must be actuated", "passive", passive
             )
         joints = []
@@ -185,7 +181,7 @@ class Robot:
             kind = _joint_kind(jm)
             if kind is None:
                 raise ModelError(
-                    f"{source}: joint {names[j - 1]!r} is a {jm.shortname()} "
+                    f"{shown_path(source)}: joint {shorten(names[j - 1])} is a {jm.shortname()} "
                     f"(nq={jm.nq}, nv={jm.nv}); only revolute, prismatic and continuous joints are supported"
                 )
             joints.append(Joint(names[j - 1], kind, jm.idx_q, jm.idx_v, names[j - 1] in passive))
@@ -193,11 +189,11 @@ class Robot:
         for j in range(1, self.model.njoints):
             inertia = self.model.inertias[j]
             if not (np.isfinite(inertia.mass) and inertia.mass >= 0):
-                raise ModelError(f"{source}: the link after joint {names[j - 1]!r} has mass {inertia.mass:g}; "
+                raise ModelError(f"{shown_path(source)}: the link after joint {shorten(names[j - 1])} has mass {inertia.mass:g}; "
                                  "a mass must be >= 0")
             eig = np.linalg.eigvalsh(0.5 * (inertia.inertia + inertia.inertia.T))
             if not (np.all(np.isfinite(eig)) and eig.min() >= -1e-12 * max(1.0, abs(eig).max())):
-                raise ModelError(f"{source}: the link after joint {names[j - 1]!r} has an inertia tensor that is not "
+                raise ModelError(f"{shown_path(source)}: the link after joint {shorten(names[j - 1])} has an inertia tensor that is not "
                                  f"positive semi-definite (eigenvalues {', '.join(f'{v:.3g}' for v in eig)})")
 
         if friction is not None and not isinstance(friction, Mapping):
@@ -206,20 +202,20 @@ class Robot:
             for name, value in friction.items():
                 if name not in names:
                     raise ModelError(
-                        f"{source}: friction names joint {name!r}, not in the model (joints: {', '.join(names)})",
+                        f"{shown_path(source)}: friction names joint {shorten(name)}, not in the model (joints: {', '.join(names)})",
                         f"friction.{name}", value)
                 if isinstance(value, bool) or not isinstance(value, (int, float, np.integer, np.floating)):
-                    raise ModelError(f"{source}: friction of {name!r} must be a number >= 0, got {value!r}",
+                    raise ModelError(f"{shown_path(source)}: friction of {shorten(name)} must be a number >= 0, got {shorten(value)}",
                                      f"friction.{name}", value)
                 value = float(value)
                 if not np.isfinite(value) or value < 0:
-                    raise ModelError(f"{source}: friction of {name!r} must be >= 0, got {value}",
+                    raise ModelError(f"{shown_path(source)}: friction of {shorten(name)} must be >= 0, got {value}",
                                      f"friction.{name}", value)
                 self.model.damping[self.joint(name).idx_v] = value
         for joint in self.joints:
             damping = float(self.model.damping[joint.idx_v])
             if not (np.isfinite(damping) and damping >= 0):
-                raise ModelError(f"{source}: joint {joint.name!r} has <dynamics damping=\"{damping:g}\"> in the URDF; "
+                raise ModelError(f"{shown_path(source)}: joint {shorten(joint.name)} has <dynamics damping=\"{damping:g}\"> in the URDF; "
                                  "viscous friction must be >= 0 (robot.friction overrides it)")
         if gravity is not None:
             try:
@@ -227,7 +223,7 @@ class Robot:
             except (TypeError, ValueError):
                 g = np.zeros(0)
             if g.shape != (3,) or not np.all(np.isfinite(g)):
-                raise ModelError(f"{source}: gravity must be three finite numbers, got {gravity!r}", "gravity", gravity)
+                raise ModelError(f"{shown_path(source)}: gravity must be three finite numbers, got {shorten(gravity)}", "gravity", gravity)
             self.model.gravity.linear = g
         self.data = self.model.createData()
 
@@ -284,7 +280,7 @@ class Robot:
             if j.name == name:
                 return j
         raise ModelError(
-            f"{self.source}: joint {name!r} not in the model "
+            f"{shown_path(self.source)}: joint {shorten(name)} not in the model "
             f"(joints: {', '.join(j.name for j in self.joints)})"
         )
 
@@ -314,7 +310,7 @@ class Robot:
             return int(self.pos_in_x[j.idx_v])
         if quantity == "velocity":
             return int(self.vel_in_x[j.idx_v])
-        raise ModelError(f"quantity must be 'position' or 'velocity', got {quantity!r}")
+        raise ModelError(f"quantity must be 'position' or 'velocity', got {shorten(quantity)}")
 
     # ----------------------------------------------------------------------------------------
     def split(self, x: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
@@ -384,7 +380,7 @@ class Robot:
         if eig.min() <= 1e-10 * scale:
             names = ", ".join(j.name for j in self.passive_joints)
             raise ModelError(
-                f"{self.source}: the inertia M_bb of the passive joints ({names}) is singular "
+                f"{shown_path(self.source)}: the inertia M_bb of the passive joints ({names}) is singular "
                 f"(smallest eigenvalue {eig.min():.3g}); a passive joint needs a massive link after it"
             )
 

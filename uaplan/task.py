@@ -20,7 +20,7 @@ import numpy as np
 from .bases import BASES, ControlBasis, FourierBasis
 from .constraints import Bound
 from . import limits
-from .errors import MISSING, ModelError, ProblemError, TaskError, shorten
+from .errors import MISSING, ModelError, ProblemError, TaskError, shorten, shorten_text
 from .goals import FrameGoal
 from .integrators import INTEGRATORS
 from .kernel import KERNELS
@@ -230,10 +230,6 @@ def read_yaml(path: str, what: str = "task file", limit: int = limits.TASK_FILE_
     if data is None:
         raise TaskError("<file>", path, f"{what} is empty")
     return data
-
-
-def shorten_text(text: str, length: int = 300) -> str:
-    return text if len(text) <= length else text[: length - 3] + "..."
 
 
 def load_task(path: str | os.PathLike) -> Task:
