@@ -148,10 +148,13 @@ def test_solve_with_plots_then_plot_and_html_from_the_result(tmp_path, capsys):
 
 def test_plot_and_play_refuse_a_result_of_another_task(tmp_path, capsys):
     task = copy_example(tmp_path, "rr_friction.yaml")
+    other_task = copy_example(tmp_path, "pr_friction.yaml", steps=100, max_iterations=2)
     other = tmp_path / "other.npz"
-    np.savez(other, t=np.zeros(3), x=np.zeros((3, 6)), u=np.zeros((3, 1)), tau=np.zeros((3, 1)),
-             **{"lambda": np.zeros(9)}, error_norms=np.ones(1), success=False, status="x", message="x")
+    assert main(["solve", other_task, "--output", str(other), "--quiet"]) in (0, 1)
+    capsys.readouterr()
     assert main(["plot", task, str(other), "--out", str(tmp_path / "figs")]) == 2
-    assert "states of dimension (6,)" in capsys.readouterr().err and not (tmp_path / "figs").exists()
+    err = capsys.readouterr().err
+    assert "other.npz: was planned for another task" in err and "Traceback" not in err
+    assert not (tmp_path / "figs").exists()
     assert main(["play", task, str(tmp_path / "none.npz"), "--html", str(tmp_path / "m.html")]) == 2
     assert "none.npz: does not exist" in capsys.readouterr().err and not (tmp_path / "m.html").exists()

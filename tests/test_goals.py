@@ -116,8 +116,9 @@ def test_unknown_frame_in_the_api():
 def test_a_goal_on_another_robot_is_refused():
     from conftest import pr_robot
 
-    from uaplan import FourierBasis, Problem
+    from uaplan import FourierBasis, Problem, ProblemError
 
     goal = FrameGoal(pr_robot(), "tip", [0, 0, 0.2])
-    with pytest.raises(TaskError, match="defined on another robot"):
+    with pytest.raises(ProblemError, match="defined on another robot") as info:
         Problem(rr_robot(), [0, 0, 0.5, 0], goal, FourierBasis(2, 1.0))
+    assert info.value.argument == "goal"

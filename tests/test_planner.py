@@ -109,7 +109,7 @@ def test_unverified_when_grid_is_too_coarse():
     result = plan(problem)
     assert result.status is Status.UNVERIFIED and not result.success
     assert result.error_norms[-1] <= 1e-6 < result.verification.terminal_error
-    assert "raise solver.steps or solver.refinements" in result.message
+    assert "also on the refined grids" in result.message
 
 
 def test_a_grid_too_coarse_is_refined_until_the_plan_verifies():
@@ -125,7 +125,9 @@ def test_a_grid_too_coarse_is_refined_until_the_plan_verifies():
     # the history runs on: a restart entry (step 0) per refinement, iterations counted without them
     assert np.count_nonzero(result.step_sizes == 0) == 1 + result.refinements
     assert result.iterations == len(result.error_norms) - 1 - result.refinements
-    assert [r.iteration for r in reports] == list(range(len(result.error_norms)))
+    # reports are numbered by steps taken: a refined grid's start repeats the count before it
+    assert [r.iteration for r in reports if not r.restart] == list(range(result.iterations + 1))
+    assert len(reports) == len(result.error_norms) and sum(r.restart for r in reports) == result.refinements
     np.testing.assert_allclose([r.error_norm for r in reports], result.error_norms)
     # the plan is the fine grid's: planning again on that grid from its lambda takes no step
     again = plan(replace(result.problem, initial=result.lam))
@@ -134,11 +136,12 @@ def test_a_grid_too_coarse_is_refined_until_the_plan_verifies():
 
 
 def test_refinements_must_be_a_count():
-    from uaplan import SolverSettings, TaskError
+    from uaplan import ProblemError, SolverSettings
 
-    for bad in (-1, 1.5, True):
-        with pytest.raises(TaskError, match="solver.refinements"):
+    for bad in (-1, 1.5, True, 11):
+        with pytest.raises(ProblemError, match="refinements") as info:
             SolverSettings(refinements=bad)
+        assert info.value.argument == "refinements"
 
 
 def test_result_torque_is_feedback_law_on_grid():

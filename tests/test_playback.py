@@ -65,3 +65,96 @@ def test_browser_shows_the_robot(html, tmp_path):
     # the scene's background being a blue gradient
     red = (shown[..., 0] > 110) & (shown[..., 1] < 70) & (shown[..., 2] < 70)
     assert red.sum() > 20, "no robot pixels in the screenshot"
+
+
+# ------------------------------------------------------------------------------------------------
+# The ur5 (Collada meshes, Z_UP): the animation must show the arm whole, where its kinematics put it.
+def _project(points: np.ndarray, camera, width: int, height: int) -> np.ndarray:
+    """Pixel coordinates of world points seen by ``camera`` (three.js' perspective camera: vertical
+    field of view, square pixels, world z up)."""
+    forward = camera.target - camera.eye
+    forward = forward / np.linalg.norm(forward)
+    right = np.cross(forward, [0.0, 0.0, 1.0])
+    right /= np.linalg.norm(right)
+    up = np.cross(right, forward)
+    relative = np.asarray(points) - camera.eye
+    depth = relative @ forward
+    scale = np.tan(np.radians(camera.fov) / 2)
+    x = (relative @ right) / depth / (scale * width / height)
+    y = (relative @ up) / depth / scale
+    return np.stack([width / 2 * (1 + x), height / 2 * (1 - y)], axis=1)
+
+
+@pytest.fixture(scope="module")
+def ur5_renders(tmp_path_factory):
+    """The ur5 at its example's start posture, exported and rendered, and the same scene without
+    the robot: (robot image, empty image, problem, camera)."""
+    from collections import namedtuple
+
+    from uaplan import Problem, playback
+
+    if CHROMIUM is None:
+        screenshot("", "")  # skips, or fails where the browser is required
+    task = load_task(os.path.join(EXAMPLES, "ur5_passive_wrist.yaml"))
+    problem = Problem(task.problem.robot, task.problem.start, task.problem.start, task.problem.basis,
+                      settings={"kernel": "python"})
+    still = namedtuple("Still", "t x")(np.linspace(0.0, problem.horizon, 5), np.tile(problem.start, (5, 1)))
+    directory = tmp_path_factory.mktemp("ur5")
+    export_html(problem, still, task.urdf, str(directory / "robot.html"))
+    original = playback._animation
+
+    def without_robot(moving, viewer, configurations):
+        animation = original(moving, viewer, configurations)
+        viewer[playback.SCENE].set_property("visible", False)
+        return animation
+
+    playback._animation = without_robot
+    try:
+        export_html(problem, still, task.urdf, str(directory / "empty.html"))
+    finally:
+        playback._animation = original
+    robot = screenshot(f"file://{directory / 'robot.html'}", str(directory / "robot.png"))
+    empty = screenshot(f"file://{directory / 'empty.html'}", str(directory / "empty.png"))
+    return robot, empty, problem, task.urdf, playback.camera_for(problem, still)
+
+
+def test_ur5_renders_whole_along_its_kinematics(ur5_renders):
+    import pinocchio as pin
+    import trimesh
+    from PIL import Image, ImageDraw
+
+    from uaplan.playback import geometry_models
+
+    robot_image, empty_image, problem, urdf, camera = ur5_renders
+    height, width = robot_image.shape[:2]
+    silhouette = np.abs(robot_image - empty_image).sum(axis=2) > 30
+    assert silhouette.sum() > 2000, "the robot is not drawn"
+    # every link's segment between its joints (forward kinematics) lies on the robot's pixels
+    robot = problem.robot
+    points, segments = robot.link_points(robot.split(problem.start)[0])
+    pixels = _project(points, camera, width, height)
+    grown = np.asarray(Image.fromarray(silhouette).filter(__import__("PIL.ImageFilter").ImageFilter.MaxFilter(9)))
+    for parent, child in segments[:-1]:  # the last is the heuristic end effector, not a joint
+        a, b = pixels[parent], pixels[child]
+        if np.linalg.norm(b - a) < 3:
+            continue
+        samples = a + np.linspace(0, 1, 50)[:, None] * (b - a)
+        inside = [grown[int(round(y)), int(round(x))] for x, y in samples if 0 <= x < width and 0 <= y < height]
+        assert len(inside) > 40 and np.mean(inside) > 0.9, (parent, child, np.mean(inside))
+    # the silhouette is the projection of the meshes' triangles, placed by Pinocchio
+    _, visual = geometry_models(urdf)
+    data = visual.createData()
+    q = robot.configuration(robot.split(problem.start)[0])
+    pin.forwardKinematics(robot.model, robot.data, q)
+    pin.updateGeometryPlacements(robot.model, robot.data, visual, data)
+    mask = Image.new("1", (width, height), 0)
+    draw = ImageDraw.Draw(mask)
+    for geometry, placement in zip(visual.geometryObjects, data.oMg):
+        mesh = trimesh.load(geometry.meshPath, force="mesh", process=False)
+        world = (np.asarray(mesh.vertices) * np.asarray(geometry.meshScale)) @ placement.rotation.T + placement.translation
+        projected = _project(world, camera, width, height)
+        for face in np.asarray(mesh.faces):
+            draw.polygon([tuple(p) for p in projected[face]], fill=1)
+    expected = np.asarray(mask, dtype=bool)
+    iou = (expected & silhouette).sum() / (expected | silhouette).sum()
+    assert iou >= 0.8, f"intersection over union {iou:.2f} of the rendered and the projected meshes"

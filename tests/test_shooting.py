@@ -118,10 +118,12 @@ def test_multiple_shooting_with_a_task_space_goal_starts_on_lambda0s_motion():
 
 
 def test_segments_must_be_a_positive_integer():
-    from uaplan import TaskError
+    from uaplan import ProblemError
 
-    with pytest.raises(TaskError, match="solver.segments"):
-        SolverSettings(segments=0)
+    for bad in (0, 65, 2.0):
+        with pytest.raises(ProblemError, match="segments") as info:
+            SolverSettings(segments=bad)
+        assert info.value.argument == "segments"
 
 
 def test_nodes_whose_motion_is_not_finite_hand_over_to_single_shooting():

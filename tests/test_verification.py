@@ -95,7 +95,7 @@ def test_compiled_resimulation_reports_a_motion_that_is_not_finite():
     kernel = verification._compiled(problem)
     *_, failure = kernel.resimulate(coefficients, kind, np.asarray(params, float), problem.horizon,
                                     np.asarray(problem.start, float), 1e-11, 1e-12, np.linspace(0, 1, 11),
-                                    c.A, c.B, c.C, c.E3, c.E5, c.D, False)
+                                    c.A, c.B, c.C, c.E3, c.E5, c.D, False, 1_000_000, 60.0)
     assert "not finite" in failure
 
 

@@ -1,0 +1,200 @@
+"""Fuzzing the boundaries: mutated task files and result files through the command line.
+
+Hypothesis (derandomized, a fixed number of examples, so CI is reproducible and fast) replaces
+one entry of a valid task file - or of a valid result file - with a hostile value: another type,
+a huge or tiny size, NaN and infinities in every spelling, pi expressions that overflow, recurse
+or turn complex, lists where a name is expected, YAML aliases.  Each run drives the CLI's
+``main()`` in-process and must end with exit 0, 1 or 2, no traceback, a message of bounded size,
+in bounded time, and with nothing written on exit 2.  A few subprocess runs under a memory limit
+check that no input makes the process grow past it.
+"""
+
+import copy
+import os
+import resource
+import subprocess
+import sys
+import time
+
+import numpy as np
+import pytest
+import yaml
+
+hypothesis = pytest.importorskip("hypothesis")
+from hypothesis import HealthCheck, given, settings  # noqa: E402
+from hypothesis import strategies as st  # noqa: E402
+
+from conftest import URDF  # noqa: E402
+from uaplan.cli import main  # noqa: E402
+
+BASE = {
+    "robot": {"urdf": os.path.join(URDF, "rr.urdf"), "passive": ["elbow"], "friction": {"elbow": 0.15}},
+    "horizon": 2.0,
+    "start": {"shoulder": [0, 0], "elbow": ["pi/4", 0]},
+    "goal": {"shoulder": [0, 0], "elbow": ["-pi/4", 0]},
+    "bounds": [{"joint": "shoulder", "quantity": "velocity", "lower": -7.5, "upper": 7.5}],
+    "control": {"basis": "fourier", "harmonics": 3},
+    "solver": {"gamma": 0.5, "steps": 60, "max_iterations": 2, "integrator": "rk4", "refinements": 0},
+}
+
+HOSTILE = [
+    None, True, False, 0, -1, 1, 2, 10**9, 10**400, 1e308, -1e308, 1e-320, 0.5, -0.0,
+    "", "abc", "nan", "NaN", "inf", "-inf", ".inf", "1e999", "pi/0", "(-8)**(1/3)", "10.0**400",
+    "2**2**2**2**2", "+".join(["pi"] * 60), "(" * 60 + "1" + ")" * 60, "__import__('os')", "x" * 5000,
+    [], [1], [1, 2], [1, 2, 3], ["pi", 0], [[1, 2]], [None], ["rk4"], {"a": 1}, {}, [{"joint": "all"}],
+    list(range(20000)),
+]
+
+
+def paths(value, prefix=()):
+    """Every key path of a nested mapping / list."""
+    yield prefix
+    if isinstance(value, dict):
+        for k, v in value.items():
+            yield from paths(v, prefix + (k,))
+    elif isinstance(value, list):
+        for i, v in enumerate(value):
+            yield from paths(v, prefix + (i,))
+
+
+PATHS = [p for p in paths(BASE) if p]
+
+
+def mutate(path, value):
+    data = copy.deepcopy(BASE)
+    node = data
+    for k in path[:-1]:
+        node = node[k]
+    node[path[-1]] = value
+    return data
+
+
+def assert_clean_exit(code, err, before, after, started, limit=30.0):
+    assert code in (0, 1, 2), (code, err)
+    assert "Traceback" not in err and "internal error" not in err, err
+    assert len(err) < 2000, err[:300]
+    assert time.monotonic() - started < limit
+    if code == 2:
+        assert after == before, (before, after)
+
+
+@settings(max_examples=150, derandomize=True, deadline=None, suppress_health_check=list(HealthCheck))
+@given(path=st.sampled_from(PATHS), value=st.sampled_from(HOSTILE))
+def test_mutated_task_files(tmp_path_factory, capsys, path, value):
+    directory = tmp_path_factory.mktemp("fuzz")
+    task = directory / "task.yaml"
+    task.write_text(yaml.safe_dump(mutate(path, value)))
+    before = sorted(os.listdir(directory))
+    started = time.monotonic()
+    code = main(["check", str(task)])
+    err = capsys.readouterr().err
+    assert_clean_exit(code, err, before, sorted(os.listdir(directory)), started)
+
+
+@settings(max_examples=40, derandomize=True, deadline=None, suppress_health_check=list(HealthCheck))
+@given(path=st.sampled_from(PATHS), value=st.sampled_from(HOSTILE))
+def test_mutated_task_files_through_solve(tmp_path_factory, capsys, path, value):
+    directory = tmp_path_factory.mktemp("fuzz")
+    task = directory / "task.yaml"
+    task.write_text(yaml.safe_dump(mutate(path, value)))
+    before = sorted(os.listdir(directory))
+    started = time.monotonic()
+    code = main(["solve", str(task), "-o", str(directory / "r.npz"), "--quiet"])
+    err = capsys.readouterr().err
+    after = sorted(os.listdir(directory))
+    assert_clean_exit(code, err, before, after, started, limit=60.0)
+    if code in (0, 1):
+        assert after == sorted(before + ["r.npz"])
+
+
+@settings(max_examples=30, derandomize=True, deadline=None, suppress_health_check=list(HealthCheck))
+@given(text=st.sampled_from([
+    "robot: &r {urdf: x}\nhorizon: *r\n",
+    "a: &a [1,1,1,1,1,1,1,1,1]\nb: &b [*a,*a,*a,*a,*a,*a,*a,*a,*a]\nc: &c [*b,*b,*b,*b,*b,*b,*b,*b,*b]\n"
+    "robot: [*c,*c,*c,*c,*c,*c,*c,*c,*c]\n",
+    "[" * 5000 + "]" * 5000, "{" * 3000, "horizon: !!python/object:os.system [ls]\n", "\x00\x01\x02",
+    "robot:\n  urdf: x\nrobot:\n  urdf: y\n", "- 1\n- 2\n", "just a string", "horizon: 1\n" * 3,
+    "\ufeffrobot: {}\n", "robot: {urdf: /dev/zero, passive: [a]}\nhorizon: 1\nstart: {}\ngoal: {}\ncontrol: {}\n",
+]), extra=st.sampled_from(["", "\n# comment\n", "\nhorizon: 1\n"]))
+def test_hostile_yaml_texts(tmp_path_factory, capsys, text, extra):
+    directory = tmp_path_factory.mktemp("fuzz")
+    task = directory / "task.yaml"
+    task.write_text(text + extra, encoding="utf-8")
+    before = sorted(os.listdir(directory))
+    started = time.monotonic()
+    code = main(["solve", str(task), "-o", str(directory / "r.npz")])
+    err = capsys.readouterr().err
+    assert code == 2
+    assert_clean_exit(code, err, before, sorted(os.listdir(directory)), started)
+
+
+@pytest.fixture(scope="module")
+def saved(tmp_path_factory):
+    directory = tmp_path_factory.mktemp("saved")
+    task = directory / "task.yaml"
+    task.write_text(yaml.safe_dump(BASE))
+    result = directory / "r.npz"
+    assert main(["solve", str(task), "-o", str(result), "--quiet"]) in (0, 1)
+    with np.load(result) as data:
+        arrays = dict(data)
+    return str(task), arrays, result.read_bytes()
+
+
+ARRAY_MUTATIONS = [
+    lambda a: np.zeros(0), lambda a: np.full_like(a, np.nan) if a.dtype.kind == "f" else a,
+    lambda a: a.astype(str), lambda a: a.reshape(-1)[:1], lambda a: np.array(a.tolist() * 2),
+    lambda a: np.zeros((2, 2, 2)), lambda a: np.array("text"), lambda a: np.array(True),
+    lambda a: a[::-1].copy() if a.ndim else a, lambda a: np.full_like(a, np.inf) if a.dtype.kind == "f" else a,
+]
+
+
+@settings(max_examples=60, derandomize=True, deadline=None, suppress_health_check=list(HealthCheck))
+@given(data=st.data())
+def test_mutated_result_files(saved, tmp_path_factory, capsys, data):
+    task, arrays, raw = saved
+    directory = tmp_path_factory.mktemp("fuzz")
+    result = directory / "r.npz"
+    how = data.draw(st.sampled_from(["array", "drop", "bytes", "truncate"]))
+    if how in ("array", "drop"):
+        key = data.draw(st.sampled_from(sorted(arrays)))
+        changed = dict(arrays)
+        if how == "drop":
+            changed.pop(key)
+        else:
+            changed[key] = data.draw(st.sampled_from(ARRAY_MUTATIONS))(arrays[key])
+        np.savez(result, **changed)
+    elif how == "bytes":
+        blob = bytearray(raw)
+        for _ in range(data.draw(st.integers(1, 8))):
+            blob[data.draw(st.integers(0, len(blob) - 1))] = data.draw(st.integers(0, 255))
+        result.write_bytes(bytes(blob))
+    else:
+        result.write_bytes(raw[: data.draw(st.integers(0, len(raw) - 1))])
+    before = sorted(os.listdir(directory))
+    started = time.monotonic()
+    code = main(["plot", task, str(result), "--out", str(directory / "figs")])
+    err = capsys.readouterr().err
+    assert_clean_exit(code, err, before, sorted(os.listdir(directory)), started)
+
+
+# ------------------------------------------------------------------------------------------------
+MEMORY_LIMIT = 3 << 30  # bytes of address space a subprocess may take (pinocchio and numpy need ~1 GiB)
+
+
+def _limited():
+    resource.setrlimit(resource.RLIMIT_AS, (MEMORY_LIMIT, MEMORY_LIMIT))
+
+
+@pytest.mark.parametrize("path, value", [
+    (("control", "harmonics"), 10**9), (("solver", "steps"), 10**9), (("solver", "segments"), 100000),
+    (("horizon",), 1e9), (("control", "initial"), list(range(20000))),
+])
+def test_sizes_refused_in_a_memory_limited_process(tmp_path, path, value):
+    task = tmp_path / "task.yaml"
+    task.write_text(yaml.safe_dump(mutate(path, value)))
+    started = time.monotonic()
+    run = subprocess.run([sys.executable, "-m", "uaplan.cli", "check", str(task)], capture_output=True, text=True,
+                         preexec_fn=_limited, timeout=120, cwd=str(tmp_path))
+    assert run.returncode == 2, run.stderr
+    assert "Traceback" not in run.stderr and len(run.stderr) < 1000
+    assert time.monotonic() - started < 60
