@@ -540,3 +540,35 @@ def test_sigterm_ends_playback_and_its_meshcat_server(tmp_path, capsys):
     assert process.returncode == 143 and "terminated" in err and "Traceback" not in err
     time.sleep(0.5)
     assert not (_meshcat_servers() - before), "the meshcat server outlived uaplan play"
+
+
+def test_ctrl_c_inside_the_compiled_resimulation(tmp_path):
+    """lambda0 = 1e7 makes the compiled DOP853 take minutes (its budget is a minute): Ctrl-C must
+    end it within a second or two, as a KeyboardInterrupt raised out of the C++ loop."""
+    import signal
+    import subprocess
+    import sys
+    import time
+
+    if not uaplan.kernel.compiled_available():
+        pytest.skip("the compiled kernel is not built")
+    script = (
+        "import numpy as np, uaplan, sys\n"
+        f"p = uaplan.load_task({os.path.join(EXAMPLES, 'rr_friction.yaml')!r}).problem\n"
+        "print('start', flush=True)\n"
+        "try:\n"
+        "    uaplan.verify(p, np.full(p.parameter_size, 1e7), method='compiled')\n"
+        "except KeyboardInterrupt:\n"
+        "    print('interrupted', flush=True); sys.exit(130)\n"
+        "print('finished', flush=True)\n"
+    )
+    process = subprocess.Popen([sys.executable, "-c", script], stdout=subprocess.PIPE, stderr=subprocess.PIPE,
+                               text=True, cwd=str(tmp_path))
+    assert process.stdout.readline().strip() == "start"
+    time.sleep(3.0)  # well inside the re-simulation
+    assert process.poll() is None
+    sent = time.monotonic()
+    process.send_signal(signal.SIGINT)
+    out, err = process.communicate(timeout=30)
+    assert time.monotonic() - sent < 2.0, "Ctrl-C took too long inside C++"
+    assert process.returncode == 130 and "interrupted" in out, (out, err)
