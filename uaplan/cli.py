@@ -26,7 +26,6 @@ import numpy as np
 from . import __version__
 from . import limits
 from .errors import ModelError, OutputError, ResultFileError, UaplanError, shorten
-from .goals import StateGoal
 from .outputs import check_output_directory, check_output_file, write_atomically
 from .planner import Iteration, check_gram_rank, gram_rank, plan
 from .result import load_result
@@ -174,10 +173,7 @@ def describe(task: Task) -> str:
     lines.append(f"  gravity: {np.array2string(robot.gravity, precision=4)}")
     lines.append("  state x: " + ", ".join(f"x{i + 1} = {label}" for i, label in enumerate(robot.state_labels)))
     lines.append(f"horizon: {problem.horizon:g} s; basis: {problem.basis!r}; {problem.parameter_size} parameters")
-    if isinstance(problem.target, StateGoal):
-        lines.append("goal: the state " + np.array2string(problem.goal, precision=4))
-    else:
-        lines.append(f"goal: {problem.target!r}; rows of e: {', '.join(problem.target.labels)}")
+    lines.append(f"goal: {problem.target.describe()}")
     if problem.bounds:
         for b in problem.bounds:
             lines.append(f"bound: {b.lower:g} <= {b.label} <= {b.upper:g}")

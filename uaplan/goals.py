@@ -46,8 +46,18 @@ class Goal(abc.ABC):
         """A name per row of e."""
 
     def nominal_state(self) -> np.ndarray | None:
-        """The one state that reaches the goal, where there is one (a state goal), else None."""
+        """The one state that reaches the goal, where there is one (a state goal), else None:
+        multiple shooting starts its nodes towards it, playback draws it as a ghost."""
         return None
+
+    def target_point(self) -> tuple[str, np.ndarray] | None:
+        """(name, world position [m]) of a point the goal brings somewhere, where it does (a frame
+        goal), else None: plots and playback mark it."""
+        return None
+
+    def describe(self) -> str:
+        """The goal in words, for a terminal."""
+        return f"{self!r}; rows of e: {', '.join(self.labels)}"
 
 
 class StateGoal(Goal):
@@ -64,6 +74,9 @@ class StateGoal(Goal):
 
     def nominal_state(self) -> np.ndarray:
         return self.state
+
+    def describe(self) -> str:
+        return "the state " + np.array2string(self.state, precision=4)
 
     def __repr__(self) -> str:
         return f"StateGoal({self.state.tolist()})"
@@ -138,6 +151,9 @@ class FrameGoal(Goal):
     @property
     def labels(self) -> list[str]:
         return [f"{self.frame}.{a}" for a in self.axes] + [f"{name}.velocity" for name in self.rest]
+
+    def target_point(self) -> tuple[str, np.ndarray]:
+        return self.frame, self.position
 
     def point_position(self, x: np.ndarray) -> np.ndarray:
         """World position (3,) of the goal's point at state x."""

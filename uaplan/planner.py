@@ -61,7 +61,6 @@ import numpy as np
 from .end_point_map import Trajectory
 from . import limits
 from .errors import ControllabilityError, ModelError, ProblemError, shorten, shown_path
-from .goals import StateGoal
 from .integrators import INTEGRATORS
 from .problem import Problem
 from .result import PlanResult, Status
@@ -272,7 +271,7 @@ class ImbalancedJacobianPlanner:
         up, or None where the lifted map is not finite at its start."""
         problem, lifted = self.problem, self.shooting_map
         # nodes on the straight line to a goal state, else on lambda0's motion (a forward pass)
-        motion = None if isinstance(problem.target, StateGoal) else self.end_point_map(lam).trajectory
+        motion = None if problem.target.nominal_state() is not None else self.end_point_map(lam).trajectory
         z = lifted.initial_point(lam, motion)
         first = lifted(z, jacobian=True)
         if not first.finite:
@@ -357,7 +356,7 @@ def check_gram_rank(problem: Problem, jacobian: np.ndarray, end_point: np.ndarra
     of the goal's rows, dk/dx dx(T)/dlambda.
     """
     target = problem.target
-    output = jacobian if isinstance(target, StateGoal) else target.jacobian(end_point) @ jacobian
+    output = target.jacobian(end_point) @ jacobian  # dk/dx is exactly I for a state goal
     n = target.dim
     rank, lost_directions = gram_rank(output)
     if rank < n:

@@ -17,7 +17,6 @@ import numpy as np
 import pinocchio as pin
 
 from .errors import ModelError, shorten, shorten_text, shown_path
-from .goals import StateGoal
 from .outputs import check_output_file, write_text_atomically
 from .problem import Problem
 from .robot import captured_stderr, resolve_urdf
@@ -105,7 +104,7 @@ def _visualizers(problem: Problem, urdf: str, viewer):
     moving = MeshcatVisualizer(robot.model, collision_model, visual_model)
     moving.initViewer(viewer=viewer)
     moving.loadViewerModel(f"{SCENE}/robot")
-    if not isinstance(problem.target, StateGoal):
+    if problem.target.nominal_state() is None:
         return moving, None
     ghost_visual = visual_model.copy()
     for geometry in ghost_visual.geometryObjects:
@@ -121,14 +120,16 @@ def _visualizers(problem: Problem, urdf: str, viewer):
 
 def _show_goal(viewer, ghost, problem: Problem) -> None:
     """The goal posture as a ghost, or for a frame goal a red sphere at the target point."""
-    if ghost is not None:
-        ghost.display(problem.robot.configuration(problem.robot.split(problem.goal)[0]).copy())
-        return
-    import meshcat.geometry as g
+    goal = problem.target.nominal_state()
+    if ghost is not None and goal is not None:
+        ghost.display(problem.robot.configuration(problem.robot.split(goal)[0]).copy())
+    point = problem.target.target_point()
+    if point is not None:
+        import meshcat.geometry as g
 
-    target = problem.target
-    viewer[f"{SCENE}/target"].set_object(g.Sphere(TARGET_RADIUS), g.MeshLambertMaterial(color=0xE03030, opacity=0.8))
-    viewer[f"{SCENE}/target"].set_transform(pin.SE3(np.eye(3), target.position).homogeneous)
+        viewer[f"{SCENE}/target"].set_object(g.Sphere(TARGET_RADIUS),
+                                             g.MeshLambertMaterial(color=0xE03030, opacity=0.8))
+        viewer[f"{SCENE}/target"].set_transform(pin.SE3(np.eye(3), point[1]).homogeneous)
 
 
 #: Vertical field of view of the exported camera [deg] (three.js' PerspectiveCamera, meshcat's 75).

@@ -11,7 +11,6 @@ from typing import Sequence
 
 import numpy as np
 
-from .goals import StateGoal
 from .errors import ResultFileError
 from .outputs import check_output_directory, check_output_file, write_atomically
 from .problem import Problem
@@ -72,7 +71,8 @@ def plot_states(problem: Problem, result, out_dir: str) -> str:
     plt = _pyplot()
     labels = problem.robot.state_labels
     n = len(labels)
-    state_goal = isinstance(problem.target, StateGoal)
+    goal = problem.target.nominal_state()
+    state_goal = goal is not None
     cols = 2
     rows = (n + 1) // cols
     fig, axes = plt.subplots(rows, cols, figsize=(10, 2.3 * rows), squeeze=False, sharex=True)
@@ -81,7 +81,7 @@ def plot_states(problem: Problem, result, out_dir: str) -> str:
         ax.plot(result.t, result.x[:, i], color="C0")
         ax.plot(result.t[[0]], [problem.start[i]], "o", color="C3", markersize=4)
         if state_goal:
-            ax.plot(result.t[[-1]], [problem.goal[i]], "o", color="C3", markersize=4)
+            ax.plot(result.t[[-1]], [goal[i]], "o", color="C3", markersize=4)
         for bound in problem.bounds:
             if bound.kind == "state" and bound.index == i:
                 for limit in (bound.lower, bound.upper):
@@ -162,17 +162,18 @@ def plot_path(problem: Problem, result, out_dir: str, postures: int = POSTURES) 
             ax.plot(p[[parent, child], a], p[[parent, child], b], color=shade, linewidth=2.5, alpha=0.8)
         ax.plot(p[1:-1, a], p[1:-1, b], "o", color="k", markersize=3)
         ax.annotate(f"{result.t[k]:.1f}", p[-1, [a, b]], fontsize=7, color=shade)
-    target = problem.target
-    if isinstance(target, StateGoal):
-        goal_points, _ = robot.link_points(robot.split(problem.goal)[0])
+    goal, point = problem.target.nominal_state(), problem.target.target_point()
+    if goal is not None:
+        goal_points, _ = robot.link_points(robot.split(goal)[0])
         for parent, child in segments:
             ax.plot(goal_points[[parent, child], a], goal_points[[parent, child], b], color="C3", linestyle="--",
                     linewidth=1)
         ax.plot([], [], color="C3", linestyle="--", label="goal posture")
-    else:  # a frame goal: the path of its point and the target
+    if point is not None:  # the path of the goal's point and its target
+        name, position = point
         path = result.goal_path  # (K, 3) on the grid; empty where the motion is not finite
-        ax.plot(path[:, a], path[:, b], color="C1", linewidth=1.5, label=f"{target.frame} (goal point)")
-        ax.plot(target.position[a], target.position[b], marker="x", color="C3", markersize=12, mew=2.5,
+        ax.plot(path[:, a], path[:, b], color="C1", linewidth=1.5, label=f"{name} (goal point)")
+        ax.plot(position[a], position[b], marker="x", color="C3", markersize=12, mew=2.5,
                 linestyle="none", label="target")
     ax.set_xlabel(f"{axis_names[a]} [m]")
     ax.set_ylabel(f"{axis_names[b]} [m]")

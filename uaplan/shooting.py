@@ -22,7 +22,6 @@ from typing import NamedTuple
 import numpy as np
 
 from .end_point_map import Trajectory
-from .goals import StateGoal
 
 
 class ShootingEvaluation(NamedTuple):
@@ -95,8 +94,9 @@ class ShootingMap:
         then is it needed)."""
         start = np.asarray(self.problem.start, float)
         fractions = self.edges[1:-1] / self.problem.horizon
-        if isinstance(self.problem.target, StateGoal):
-            nodes = [start + f * (self.problem.goal - start) for f in fractions]
+        goal = self.problem.target.nominal_state()
+        if goal is not None:
+            nodes = [start + f * (goal - start) for f in fractions]
         else:
             nodes = [np.array([np.interp(t, trajectory.t, trajectory.x[:, j]) for j in range(self.n)])
                      for t in self.edges[1:-1]]
