@@ -1,17 +1,18 @@
-"""The dense re-simulation's sampling."""
+"""The dense re-simulation: its DOP853 tableau, and the compiled form against scipy's."""
 
 import numpy as np
-from scipy.integrate import solve_ivp
-
-from uaplan.verification import _sample
 
 
-def test_sampling_step_by_step_equals_scipys_dense_output():
-    sol = solve_ivp(lambda t, y: np.array([y[1], -np.sin(y[0]) - 0.1 * y[1]]), (0.0, 3.0), [1.0, 0.0],
-                    method="DOP853", rtol=1e-10, dense_output=True)
-    t = np.concatenate((np.linspace(0.0, 3.0, 5001), sol.t))  # include the step times themselves
-    t.sort()
-    np.testing.assert_allclose(_sample(sol, t), sol.sol(t).T, rtol=0, atol=1e-13)
+def test_the_carried_tableau_is_the_one_scipy_runs():
+    """uaplan.dop853 holds the numbers of scipy's DOP853 (read here from scipy's private module,
+    which only this test touches), so the compiled re-simulation is scipy's algorithm."""
+    import pytest
+
+    coefficients = pytest.importorskip("scipy.integrate._ivp.dop853_coefficients")
+    from uaplan import dop853
+
+    for name in ("A", "B", "C", "E3", "E5", "D"):
+        assert np.array_equal(getattr(dop853, name), getattr(coefficients, name)), name
 
 
 # ---- the compiled re-simulation against scipy's ---------------------------------------------------
@@ -86,7 +87,7 @@ def test_the_spot_check_catches_wrong_dynamics():
 
 @needs_kernel
 def test_compiled_resimulation_reports_a_motion_that_is_not_finite():
-    from scipy.integrate._ivp import dop853_coefficients as c
+    from uaplan import dop853 as c
 
     problem, lam = planned("pr_friction.yaml")
     coefficients = lam.copy().reshape(1, -1)
@@ -119,3 +120,23 @@ def test_scipy_resimulation_stops_where_the_motion_stops_being_finite(monkeypatc
     monkeypatch.setattr(problem.system, "dynamics", blows_up)
     result = verify(problem, lam, "scipy")
     assert not result.success and "not finite" in result.message and result.terminal_error == np.inf
+
+
+def test_the_carried_dop853_tableau_satisfies_its_order_conditions():
+    """uaplan.dop853 (scipy's numbers, carried so that no private scipy module is imported): the
+    quadrature conditions of order 8, consistent rows, error estimators that vanish on the
+    constant, and a dense output that ends at the step's solution."""
+    from math import factorial
+
+    from uaplan import dop853 as d
+
+    n = d.STAGES
+    b, c, A = d.B, d.C[:n], d.A[:n, :n]
+    np.testing.assert_allclose(A.sum(axis=1), c, atol=1e-14)  # sum_j a_ij = c_i
+    for k in range(1, 9):  # sum_i b_i c_i^(k-1) = 1/k up to order 8
+        assert abs(b @ c ** (k - 1) - 1.0 / k) < 1e-13, k
+    for k in range(1, 8):  # and the tall-tree conditions b A^(k-1) c^0 ... = 1/k!
+        assert abs(b @ np.linalg.matrix_power(A, k - 1) @ np.ones(n) - 1.0 / factorial(k)) < 1e-13, k
+    assert abs(d.E5.sum()) < 1e-14 and abs(d.E3.sum()) < 1e-14
+    assert np.allclose(d.A[n:, :].sum(axis=1), d.C[n:], atol=1e-14)  # the dense-output stages too
+    assert not any(a.flags.writeable for a in (d.A, d.B, d.C, d.D, d.E3, d.E5))

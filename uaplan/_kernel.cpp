@@ -302,7 +302,7 @@ class Kernel {
 
   // The dense re-simulation of verification.py in compiled form: scipy's DOP853 (adaptive steps,
   // error estimate of orders 5 and 3, 7th-order dense output; tableau passed from
-  // scipy.integrate._ivp.dop853_coefficients) under the continuous control u(t) = C phi(t), with the
+  // uaplan/dop853.py, scipy's numbers) under the continuous control u(t) = C phi(t), with the
   // states (and, when asked, the torques) at the sorted sample times.  Returns (X samples, x(T),
   // tau samples or None, function evaluations, message or None when it failed).
   py::tuple resimulate(const Matrix& C, int basis_kind, const Vector& basis_params, double T, const Vector& x0,

@@ -72,9 +72,9 @@ RK6 = _tableau(
 
 def _rk8() -> ButcherTableau:
     # The eighth-order solution of Dormand-Prince 8(5,3), as scipy's DOP853 uses it.
-    from scipy.integrate._ivp import dop853_coefficients as dop853
+    from . import dop853
 
-    s = dop853.N_STAGES
+    s = dop853.STAGES
     return _tableau("rk8", 8, dop853.A[:s, :s], dop853.B, dop853.C[:s])
 
 

@@ -14,10 +14,8 @@ import time
 from typing import NamedTuple
 
 import numpy as np
-from scipy.integrate import solve_ivp
-from scipy.integrate._ivp import dop853_coefficients
 
-from . import limits
+from . import dop853, limits
 from .constraints import Bound
 from .errors import ProblemError
 
@@ -86,20 +84,6 @@ def report_bound(bound: Bound, values: np.ndarray) -> BoundReport:
     return BoundReport(bound.label, bound.lower, bound.upper, low, high, violation, margin)
 
 
-def _sample(sol, t: np.ndarray) -> np.ndarray:
-    """The dense output at the sorted times t (K, 2n), each step's interpolant on its own times
-    (what ``sol.sol(t)`` does, without its sorting and grouping of every sample)."""
-    steps = sol.t
-    first = np.searchsorted(t, steps[:-1], side="left")
-    first[0] = 0
-    last = np.append(first[1:], t.size)
-    x = np.empty((t.size, sol.y.shape[0]))
-    for interpolant, a, b in zip(sol.sol.interpolants, first, last):
-        if b > a:
-            x[a:b] = interpolant(t[a:b]).T
-    return x
-
-
 class _NotFinite(Exception):
     """The re-simulated motion left the finite numbers."""
 
@@ -155,7 +139,7 @@ def verify(problem, lam: np.ndarray, method: str = "auto") -> Verification:
     tau = None
     if kernel is not None:
         kind, params = basis.compiled_spec()
-        c = dop853_coefficients
+        c = dop853
         with np.errstate(all="ignore"):
             x, end, tau, _, failure = kernel.resimulate(
                 coefficients, kind, np.asarray(params, float), T, np.asarray(problem.start, float), RTOL, ATOL, t,
@@ -166,6 +150,8 @@ def verify(problem, lam: np.ndarray, method: str = "auto") -> Verification:
         if failure is None and not _spot_check(kernel, system, x, basis.values(t[SPOT_CHECKS]) @ coefficients.T):
             kernel = None  # the compiled model disagrees with the Python one: trust scipy on the latter
     if kernel is None:
+        from scipy.integrate import solve_ivp  # here only: importing scipy.integrate costs ~0.5 s
+
         started, calls = time.monotonic(), [0]
 
         def rhs(time_, state):
@@ -192,7 +178,7 @@ def verify(problem, lam: np.ndarray, method: str = "auto") -> Verification:
             failure = None if sol.success and np.all(np.isfinite(sol.y[:, -1])) else sol.message
             message = sol.message
             if failure is None:
-                x, end = _sample(sol, t), sol.y[:, -1]
+                x, end = sol.sol(t).T, sol.y[:, -1]
     if failure is not None or not np.all(np.isfinite(end)):
         return _failed(problem, t, message)
     x[-1] = end
