@@ -405,7 +405,7 @@ def test_restarts_report_this_plan_and_all_attempts(tmp_path, capsys):
 # ------------------------------------------------------------------------------------------------
 # 2. refinement stops when it stops helping; 3. the re-simulation's budget; 10. reports that agree
 def test_refinement_stops_when_a_finer_grid_does_not_help(monkeypatch):
-    from uaplan import planner
+    from uaplan import planner, refinement
 
     problem = uaplan.load_task(os.path.join(EXAMPLES, "rr_friction.yaml")).problem.with_settings(steps=100)
     real = planner.verify
@@ -417,7 +417,7 @@ def test_refinement_stops_when_a_finer_grid_does_not_help(monkeypatch):
         return v._replace(terminal_error=1e-3)
 
     monkeypatch.setattr(planner, "verify", stuck)
-    result = planner.solve_refining(problem)
+    result = refinement.solve_refining(problem)
     assert result.status is uaplan.Status.UNVERIFIED
     assert len(grids) == 2 and result.refinements == 1, grids  # one try, then no more
 

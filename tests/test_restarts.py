@@ -8,7 +8,7 @@ from conftest import DATA, EXAMPLES, URDF
 
 from uaplan import FourierBasis, ModelError, Problem, Robot, load_task, plan
 from uaplan.cli import main
-from uaplan.planner import initial_guesses
+from uaplan.restarts import initial_guesses
 
 
 def tight_rr_friction():

@@ -20,7 +20,8 @@ from .control_system import ControlSystem
 from .end_point_map import EndPointMap, Trajectory
 from .errors import (ControllabilityError, ModelError, OutputError, ProblemError, ResultFileError, TaskError,
                      UaplanError)
-from .planner import ImbalancedJacobianPlanner, Iteration, plan
+from .planner import ImbalancedJacobianPlanner, Iteration
+from .restarts import plan
 from .problem import Problem, SolverSettings
 from .playback import export_html, play
 from .goals import FrameGoal, Goal, StateGoal

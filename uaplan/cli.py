@@ -27,7 +27,9 @@ from . import __version__
 from . import limits
 from .errors import ModelError, OutputError, ResultFileError, UaplanError, shorten
 from .outputs import check_output_directory, check_output_file, write_atomically
-from .planner import Iteration, check_gram_rank, gram_rank, plan
+from .controllability import check_gram_rank, gram_rank
+from .planner import Iteration
+from .restarts import plan
 from .result import load_result
 from .robot import EXAMPLE_ROBOT_DATA_PREFIX
 from .task import Task, load_task

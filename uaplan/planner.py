@@ -38,7 +38,7 @@ binds.  The changes, and why each is there:
   iterations without lowering its best error, gives way to the paper's single shooting from
   lambda0 (the acrobot swing-up: no progress after 19 lifted iterations, 8 single-shooting ones).
 * **Grid refinement.**  A plan that converges on its grid but fails the dense re-simulation is
-  continued on a finer grid (:func:`solve_refining`), the steps grown as the integrator's order
+  continued on a finer grid (:func:`uaplan.refinement.solve_refining`), the steps grown as the integrator's order
   predicts for the missed error.
 * **Pseudo-inverse by SVD.**  J^# e is the minimum-norm least-squares solution, singular values
   below ``RCOND`` of the largest discarded, so a nearly singular J J^T gives no blow-up.
@@ -53,27 +53,18 @@ from __future__ import annotations
 
 import math
 import time
-from dataclasses import replace
 from typing import Callable, NamedTuple
 
 import numpy as np
 
+from .controllability import check_gram_rank
 from .end_point_map import Trajectory
-from . import limits
-from .errors import ControllabilityError, ModelError, ProblemError, shorten, shown_path
-from .integrators import INTEGRATORS
 from .problem import Problem
 from .result import PlanResult, Status
 from .shooting import ShootingEvaluation, ShootingMap
+from .step_search import StepSearch, StepState
 from .verification import verify
 
-#: Smallest step factor tried before the iteration is declared stalled.
-MIN_STEP = 1e-6
-#: The step search halves the step looking for a lower error down to this fraction of the
-#: step it started from before it takes an uphill step.
-MONOTONE_REACH = 1.0 / 16.0
-#: An uphill step is taken only while its error stays below this multiple of the best so far.
-UPHILL_FACTOR = 2.0
 #: The penalty row enters J once the penalty exceeds this fraction of its target P*.
 ROW_ACTIVATION = 1e-2
 #: The multiple-shooting iteration hands over to single shooting from lambda0 after this many
@@ -81,13 +72,8 @@ ROW_ACTIVATION = 1e-2
 #: from iteration 19 on; the slowest lifted run that converges waits 74).
 LIFTED_PATIENCE = 100
 PROGRESS = 1e-3
-#: A refined grid aims at this fraction of the tolerance for the re-simulated terminal error.
-REFINE_AIM = 0.1
 #: Singular values of J below this fraction of the largest are discarded.
 RCOND = 1e-13
-#: Along lambda0, a singular value of dx(T)/dlambda below this fraction of the largest means
-#: that the Gram matrix (9) is rank-deficient (the task is refused).
-RANK_TOLERANCE = 1e-8
 
 
 class Iteration(NamedTuple):
@@ -137,8 +123,7 @@ class ImbalancedJacobianPlanner:
         self.shooting_map = ShootingMap(problem, self.settings.segments) if self.settings.segments > 1 else None
         self._has_bounds = bool(problem.penalty)
         self._target = self.settings.penalty_target * self.settings.tolerance
-        self._first_trial_taken = True
-        self._previous_norm = math.inf
+        self._search = StepSearch(self.error, self.settings.tolerance)
         self._steps_taken = 0  # numbers the reports: iterations are steps taken
 
     # ----------------------------------------------------------------------------------------
@@ -173,58 +158,6 @@ class ImbalancedJacobianPlanner:
         d, *_ = np.linalg.lstsq(J, -e[: J.shape[0]], rcond=RCOND)
         return d
 
-    # ----------------------------------------------------------------------------------------
-    def _search(self, shooting, z, d, alpha, current, best, rows):
-        """Step search: (alpha, evaluation, error, norm, downhill, trials), or None when stalled.
-
-        A trial is judged on the rows of e that the direction was computed from (the first
-        ``rows``; ``current`` is their norm at z): while the penalty row is left out of J (the
-        bounds far), a trial is not refused for what the penalty says of it, so that a bound
-        whose penalty is negligible does not constrain the step; the report and the
-        convergence test use the whole e.
-
-        Trials are integrated with the sensitivities only while the first trial tends to be
-        taken (then the accepted trial already carries its Jacobian); while trials tend to fail,
-        they are forward passes (a third of the cost) and the Jacobian is integrated once, at
-        the step taken.
-        """
-        fallback = None
-        trial, trials = alpha, 0
-        # a step expected to end the iteration needs no sensitivities either
-        with_jacobian = self._first_trial_taken and not self._last_step_expected(current)
-        found = None
-        while trial >= MIN_STEP:
-            trials += 1
-            candidate = shooting(z + trial * d, jacobian=with_jacobian)
-            if candidate.finite:
-                e = self.error(candidate)
-                norm = float(np.linalg.norm(e))
-                merit = norm if rows >= e.size else float(np.linalg.norm(e[:rows]))
-                if merit < current:
-                    found = (trial, candidate, e, norm, True)
-                    break
-                if fallback is None and merit <= UPHILL_FACTOR * best:
-                    fallback = (trial, candidate, e, norm, False)
-            trial *= 0.5
-            if fallback is not None and trial < alpha * MONOTONE_REACH:
-                break
-        found = found or fallback
-        self._first_trial_taken = found is not None and found[0] == alpha
-        if found is None:
-            return None
-        step, candidate, e, norm, downhill = found
-        if candidate.jacobian is None and norm > self.settings.tolerance:
-            candidate = shooting(z + step * d, jacobian=True)
-            if not candidate.finite:  # the sensitivities overflowed where the motion did not
-                return None
-        return step, candidate, e, norm, downhill, trials
-
-    def _last_step_expected(self, current: float) -> bool:
-        """Whether quadratic convergence, extrapolated from the last two norms, puts the next one
-        below the tolerance (then trials are forward passes: no Jacobian is needed after them)."""
-        previous = self._previous_norm
-        return current < previous and current * current / previous < 0.1 * self.settings.tolerance
-
     def _iterate(self, shooting, z, evaluation, history, budget, restart=False, patience=None):
         """The iteration (19) on ``shooting`` from z: (status, z, evaluation) after at most
         ``budget`` iterations; ``history`` collects (norm, step) pairs and numbers the reports
@@ -238,9 +171,8 @@ class ImbalancedJacobianPlanner:
         if not history or restart:
             history.append((norm, 0.0))
             self._report(self._steps_taken, norm, evaluation, 0.0, 1, phase, restart=bool(restart))
-        alpha, best = settings.gamma, norm
-        self._first_trial_taken = True
-        self._previous_norm = math.inf
+        step = StepState(settings.gamma)
+        best = norm
         progressed = 0  # iterations since the best error last fell by PROGRESS
         for _ in range(budget):
             if norm <= settings.tolerance:
@@ -251,18 +183,18 @@ class ImbalancedJacobianPlanner:
             d = self.direction(J, e)
             rows = J.shape[0]
             current = norm if rows >= e.size else float(np.linalg.norm(e[:rows]))
-            found = self._search(shooting, z, d, alpha, current, best, rows)
+            found = self._search(shooting, z, d, step, current, best, rows)
             if found is None:
                 return Status.STALLED, z, evaluation
-            self._previous_norm = norm
-            alpha, evaluation, e, norm, downhill, trials = found
-            z = z + alpha * d
-            history.append((norm, alpha))
+            step.previous_norm = norm
+            evaluation, e, norm = found.evaluation, found.error, found.norm
+            z = z + found.alpha * d
+            history.append((norm, found.alpha))
             self._steps_taken += 1
             progressed = 0 if norm < (1.0 - PROGRESS) * best else progressed + 1
             best = min(best, norm)
-            self._report(self._steps_taken, norm, evaluation, alpha, trials, phase)
-            alpha = min(2.0 * alpha, settings.max_step) if downhill else 0.5 * alpha
+            self._report(self._steps_taken, norm, evaluation, found.alpha, found.trials, phase)
+            step.alpha = min(2.0 * found.alpha, settings.max_step) if found.downhill else 0.5 * found.alpha
         return (Status.CONVERGED if norm <= settings.tolerance else Status.MAX_ITERATIONS), z, evaluation
 
     def _lifted_phase(self, lam: np.ndarray, history):
@@ -338,162 +270,3 @@ class ImbalancedJacobianPlanner:
         pick = np.unique(np.linspace(0, len(trajectory.t) - 1, self._TORQUE_SAMPLES).astype(int))
         system = self.problem.system
         return np.array([system.torque(trajectory.x[k], trajectory.u[k]) for k in pick])[:, bound.index]
-
-
-def gram_rank(jacobian: np.ndarray) -> tuple[int, np.ndarray]:
-    """Rank r of the Gram matrix (9) = J J^T from the singular values of J = dx(T)/dlambda, and
-    the unreachable state directions (2n, 2n - r), orthonormal columns."""
-    U, singular, _ = np.linalg.svd(jacobian, full_matrices=True)
-    rank = int(np.sum(singular > RANK_TOLERANCE * singular[0])) if singular[0] > 0 else 0
-    return rank, U[:, rank:]
-
-
-def check_gram_rank(problem: Problem, jacobian: np.ndarray, end_point: np.ndarray) -> None:
-    """Refuse, naming the joints, a lambda0 along which the Gram matrix (9) is rank-deficient.
-
-    ``jacobian`` is dx(T)/dlambda (with multiple shooting, along lambda0's lifted motion with
-    the defects held: :meth:`~uaplan.shooting.ShootingMap.condensed_jacobian`); the rank is that
-    of the goal's rows, dk/dx dx(T)/dlambda.
-    """
-    target = problem.target
-    output = target.jacobian(end_point) @ jacobian  # dk/dx is exactly I for a state goal
-    n = target.dim
-    rank, lost_directions = gram_rank(output)
-    if rank < n:
-        labels = target.labels
-        weight = np.linalg.norm(lost_directions, axis=1)  # how much of each component is lost
-        lost = [labels[i] for i in range(n) if weight[i] > 0.3]
-        names = sorted({label.split(".")[0] for label in lost})
-        steps = problem.settings.steps
-        coarse = (f"; the grid of {steps} steps may be too coarse for the basis (raise solver.steps)"
-                  if steps < 10 * problem.basis.n_functions else "")
-        raise ControllabilityError(
-            f"{shown_path(problem.robot.source)}: the Gram matrix (9) along lambda0 has rank {rank} of {n}: the inertial "
-            f"coupling cannot move {', '.join(lost)} ({', '.join(names)}) from this start; "
-            f"check the passive joints' axes and masses, or try another control.initial, basis or horizon{coarse}",
-            rank, n, lost)
-
-
-def initial_guesses(problem: Problem, count: int, seed: int = 0) -> list[np.ndarray]:
-    """lambda0 of the problem, then ``count - 1`` seeded random guesses around it.
-
-    Each random guess adds normal noise, scaled like lambda0 (at least 1), to every coefficient.
-    """
-    if isinstance(count, bool) or not isinstance(count, (int, np.integer)) or not 1 <= count <= limits.RESTARTS:
-        raise ProblemError(f"restarts must be a positive integer of at most {limits.RESTARTS}, got {shorten(count)}",
-                           "restarts", count, f"must be a positive integer of at most {limits.RESTARTS}")
-    if isinstance(seed, bool) or not isinstance(seed, (int, np.integer)) or not 0 <= seed <= limits.SEED:
-        raise ProblemError.of("seed", seed, f"must be an integer in [0, {limits.SEED}]")
-    rng = np.random.default_rng(seed)
-    base = np.asarray(problem.initial, float)
-    scale = max(1.0, float(np.abs(base).max()))
-    return [base] + [base + scale * rng.standard_normal(base.size) for _ in range(count - 1)]
-
-
-#: A refinement must at least halve the missed terminal error to be followed by another.
-REFINE_PROGRESS = 0.5
-
-
-def solve_refining(problem: Problem, callback: Callable[[Iteration], None] | None = None,
-                   on_refine: Callable[[int, PlanResult], None] | None = None) -> PlanResult:
-    """Solve on the problem's grid; while a plan converges there but fails the dense
-    re-simulation (UNVERIFIED), refine the grid and continue from its lambda by single shooting
-    (it starts near the solution: two or three iterations per refinement), at most
-    ``settings.refinements`` times.  The result carries the whole history, the total time, and
-    in ``refinements`` and ``problem.settings.steps`` how far the grid was refined.
-
-    A missed goal is the grid's discretization error e ~ h^p (p the integrator's order), so the
-    steps grow by (e / (REFINE_AIM tolerance))^(1/p), at least 2 and at most 16 times; a crossed
-    bound alone doubles them.  Refinement stops when it stops helping: when a refined grid did
-    not lower the missed error by ``REFINE_PROGRESS`` (the re-simulation's own error floor, or a
-    bound the penalty target lets the plan touch), or when the grid would exceed
-    :data:`uaplan.limits.STEPS`.  ``on_refine`` is called with (new steps, the unverified
-    result) before each refinement.
-    """
-    result = ImbalancedJacobianPlanner(problem, callback).solve()
-    norms, steps, elapsed, done = [result.error_norms], [result.step_sizes], result.elapsed, 0
-    previous = math.inf
-    while result.status is Status.UNVERIFIED and done < problem.settings.refinements:
-        settings = problem.settings
-        missed = result.verification.terminal_error
-        if not missed < REFINE_PROGRESS * previous:
-            break  # the last refinement did not help: the next would not either
-        factor = 2.0
-        if math.isfinite(missed) and missed > settings.tolerance:
-            order = INTEGRATORS[settings.integrator].order
-            factor = min(16.0, max(2.0, (missed / (REFINE_AIM * settings.tolerance)) ** (1.0 / order)))
-        refined = math.ceil(factor * settings.steps)
-        if refined > limits.STEPS:
-            break
-        previous = missed
-        done += 1
-        problem = replace(problem.with_settings(steps=refined, segments=1), initial=result.lam)
-        if on_refine is not None:
-            on_refine(problem.settings.steps, result)
-        offset = sum(int(np.count_nonzero(s)) for s in steps)  # reports count steps taken
-        numbered = None if callback is None else (
-            lambda it, k=offset: callback(it._replace(iteration=it.iteration + k, restart=it.restart or it.step == 0)))
-        result = ImbalancedJacobianPlanner(problem, numbered).solve()
-        norms.append(result.error_norms)
-        steps.append(result.step_sizes)
-        elapsed += result.elapsed
-    if not done:
-        return result
-    history = {name: np.concatenate(parts) for name, parts in (("error_norms", norms), ("step_sizes", steps))}
-    for array in history.values():
-        array.setflags(write=False)
-    return replace(result, elapsed=elapsed, refinements=done, **history)
-
-
-def plan(
-    problem: Problem,
-    callback: Callable[[Iteration], None] | None = None,
-    restarts: int = 1,
-    seed: int = 0,
-    on_attempt: Callable[[int, PlanResult], None] | None = None,
-    on_refine: Callable[[int, PlanResult], None] | None = None,
-) -> PlanResult:
-    """Plan a motion for ``problem`` with the imbalanced Jacobian algorithm (19).
-
-    Args:
-        problem: The constrained motion planning problem.
-        callback: Optional progress callback, called with an :class:`Iteration` per iteration.
-        restarts: Initial guesses to try, the first being ``problem.initial`` (see
-            :func:`initial_guesses`); the first verified plan is kept.
-        seed: Seed of the random guesses.
-        on_attempt: Called with (attempt number, result) after each attempt.
-        on_refine: Called with (new steps, unverified result) before each grid refinement
-            (see :func:`solve_refining`).
-
-    Returns:
-        The :class:`~uaplan.result.PlanResult` (of the first verified attempt, else of the one
-        with the smallest final error); ``result.attempts`` says how many were tried, and
-        ``total_iterations`` and ``total_elapsed`` what all of them took.
-    """
-    if not isinstance(problem, Problem):
-        hint = "; a task's problem is task.problem" if hasattr(problem, "problem") else ""
-        raise ProblemError.of("problem", problem, f"must be a uaplan.Problem{hint}")
-    for name, hook in (("callback", callback), ("on_attempt", on_attempt), ("on_refine", on_refine)):
-        if hook is not None and not callable(hook):
-            raise ProblemError.of(name, hook, "must be callable or None")
-    guesses = initial_guesses(problem, restarts, seed)
-    started = time.perf_counter()
-    results, iterations = [], 0
-    for attempt, guess in enumerate(guesses, start=1):
-        trial = problem if attempt == 1 else replace(problem, initial=guess)
-        try:
-            result = solve_refining(trial, callback, on_refine)
-        except ModelError:
-            if attempt == 1:
-                raise  # the task's own lambda0 is singular: refused
-            continue  # a singular random guess: try the next one
-        iterations += result.iterations
-        result = replace(result, attempts=attempt, total_iterations=iterations,
-                         total_elapsed=time.perf_counter() - started)
-        if on_attempt is not None:
-            on_attempt(attempt, result)
-        if result.success:
-            return result
-        results.append(result)
-    best = min(results, key=lambda r: r.error_norms[-1] if r.error_norms.size else math.inf)
-    return replace(best, attempts=attempt, total_iterations=iterations, total_elapsed=time.perf_counter() - started)

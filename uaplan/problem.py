@@ -49,7 +49,7 @@ class SolverSettings:
             straight line from start to goal (:mod:`uaplan.shooting`); ``steps`` are shared out.
         refinements: How many times a plan that converged on the grid but fails the dense
             re-simulation may refine the grid and continue from its lambda (0: never; see
-            :func:`uaplan.planner.solve_refining`).
+            :func:`uaplan.refinement.solve_refining`).
     """
 
     gamma: float = 0.5

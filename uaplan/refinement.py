@@ -1,0 +1,72 @@
+"""Grid refinement: a plan that converges on its grid but fails the dense re-simulation is
+continued on a finer grid from its lambda, as long as that helps."""
+
+from __future__ import annotations
+
+import math
+from dataclasses import replace
+from typing import Callable
+
+import numpy as np
+
+from . import limits
+from .integrators import INTEGRATORS
+from .planner import ImbalancedJacobianPlanner, Iteration
+from .problem import Problem
+from .result import PlanResult, Status
+
+#: A refined grid aims at this fraction of the tolerance for the re-simulated terminal error.
+REFINE_AIM = 0.1
+#: A refinement must at least halve the missed terminal error to be followed by another.
+REFINE_PROGRESS = 0.5
+
+
+def solve_refining(problem: Problem, callback: Callable[[Iteration], None] | None = None,
+                   on_refine: Callable[[int, PlanResult], None] | None = None) -> PlanResult:
+    """Solve on the problem's grid; while a plan converges there but fails the dense
+    re-simulation (UNVERIFIED), refine the grid and continue from its lambda by single shooting
+    (it starts near the solution: two or three iterations per refinement), at most
+    ``settings.refinements`` times.  The result carries the whole history, the total time, and
+    in ``refinements`` and ``problem.settings.steps`` how far the grid was refined.
+
+    A missed goal is the grid's discretization error e ~ h^p (p the integrator's order), so the
+    steps grow by (e / (REFINE_AIM tolerance))^(1/p), at least 2 and at most 16 times; a crossed
+    bound alone doubles them.  Refinement stops when it stops helping: when a refined grid did
+    not lower the missed error by ``REFINE_PROGRESS`` (the re-simulation's own error floor, or a
+    bound the penalty target lets the plan touch), or when the grid would exceed
+    :data:`uaplan.limits.STEPS`.  ``on_refine`` is called with (new steps, the unverified
+    result) before each refinement.
+    """
+    result = ImbalancedJacobianPlanner(problem, callback).solve()
+    norms, steps, elapsed, done = [result.error_norms], [result.step_sizes], result.elapsed, 0
+    previous = math.inf
+    while result.status is Status.UNVERIFIED and done < problem.settings.refinements:
+        settings = problem.settings
+        missed = result.verification.terminal_error
+        if not missed < REFINE_PROGRESS * previous:
+            break  # the last refinement did not help: the next would not either
+        factor = 2.0
+        if math.isfinite(missed) and missed > settings.tolerance:
+            order = INTEGRATORS[settings.integrator].order
+            factor = min(16.0, max(2.0, (missed / (REFINE_AIM * settings.tolerance)) ** (1.0 / order)))
+        refined = math.ceil(factor * settings.steps)
+        if refined > limits.STEPS:
+            break
+        previous = missed
+        done += 1
+        problem = replace(problem.with_settings(steps=refined, segments=1), initial=result.lam)
+        if on_refine is not None:
+            on_refine(problem.settings.steps, result)
+        offset = sum(int(np.count_nonzero(s)) for s in steps)  # reports count steps taken
+        numbered = None if callback is None else (
+            lambda it, k=offset: callback(it._replace(iteration=it.iteration + k, restart=it.restart or it.step == 0)))
+        result = ImbalancedJacobianPlanner(problem, numbered).solve()
+        norms.append(result.error_norms)
+        steps.append(result.step_sizes)
+        elapsed += result.elapsed
+    if not done:
+        return result
+    history = {name: np.concatenate(parts) for name, parts in (("error_norms", norms), ("step_sizes", steps))}
+    for array in history.values():
+        array.setflags(write=False)
+    return replace(result, elapsed=elapsed, refinements=done, **history)

@@ -1,0 +1,91 @@
+"""Planning with restarts: lambda0, then seeded random initial guesses, until one plan verifies.
+
+:func:`plan` is the entry point of the method: each initial guess is solved by the imbalanced
+Jacobian iteration (:mod:`uaplan.planner`) with grid refinement (:mod:`uaplan.refinement`).
+"""
+
+from __future__ import annotations
+
+import math
+import time
+from dataclasses import replace
+from typing import Callable
+
+import numpy as np
+
+from . import limits
+from .errors import ModelError, ProblemError, shorten
+from .planner import Iteration
+from .problem import Problem
+from .refinement import solve_refining
+from .result import PlanResult
+
+
+def initial_guesses(problem: Problem, count: int, seed: int = 0) -> list[np.ndarray]:
+    """lambda0 of the problem, then ``count - 1`` seeded random guesses around it.
+
+    Each random guess adds normal noise, scaled like lambda0 (at least 1), to every coefficient.
+    """
+    if isinstance(count, bool) or not isinstance(count, (int, np.integer)) or not 1 <= count <= limits.RESTARTS:
+        raise ProblemError(f"restarts must be a positive integer of at most {limits.RESTARTS}, got {shorten(count)}",
+                           "restarts", count, f"must be a positive integer of at most {limits.RESTARTS}")
+    if isinstance(seed, bool) or not isinstance(seed, (int, np.integer)) or not 0 <= seed <= limits.SEED:
+        raise ProblemError.of("seed", seed, f"must be an integer in [0, {limits.SEED}]")
+    rng = np.random.default_rng(seed)
+    base = np.asarray(problem.initial, float)
+    scale = max(1.0, float(np.abs(base).max()))
+    return [base] + [base + scale * rng.standard_normal(base.size) for _ in range(count - 1)]
+
+
+def plan(
+    problem: Problem,
+    callback: Callable[[Iteration], None] | None = None,
+    restarts: int = 1,
+    seed: int = 0,
+    on_attempt: Callable[[int, PlanResult], None] | None = None,
+    on_refine: Callable[[int, PlanResult], None] | None = None,
+) -> PlanResult:
+    """Plan a motion for ``problem`` with the imbalanced Jacobian algorithm (19).
+
+    Args:
+        problem: The constrained motion planning problem.
+        callback: Optional progress callback, called with an :class:`Iteration` per iteration.
+        restarts: Initial guesses to try, the first being ``problem.initial`` (see
+            :func:`initial_guesses`); the first verified plan is kept.
+        seed: Seed of the random guesses.
+        on_attempt: Called with (attempt number, result) after each attempt.
+        on_refine: Called with (new steps, unverified result) before each grid refinement
+            (see :func:`solve_refining`).
+
+    Returns:
+        The :class:`~uaplan.result.PlanResult` (of the first verified attempt, else of the one
+        with the smallest final error); ``result.attempts`` says how many were tried, and
+        ``total_iterations`` and ``total_elapsed`` what all of them took.
+    """
+    if not isinstance(problem, Problem):
+        hint = "; a task's problem is task.problem" if hasattr(problem, "problem") else ""
+        raise ProblemError.of("problem", problem, f"must be a uaplan.Problem{hint}")
+    for name, hook in (("callback", callback), ("on_attempt", on_attempt), ("on_refine", on_refine)):
+        if hook is not None and not callable(hook):
+            raise ProblemError.of(name, hook, "must be callable or None")
+    guesses = initial_guesses(problem, restarts, seed)
+    started = time.perf_counter()
+    results, iterations = [], 0
+    for attempt, guess in enumerate(guesses, start=1):
+        trial = problem if attempt == 1 else replace(problem, initial=guess)
+        try:
+            result = solve_refining(trial, callback, on_refine)
+        except ModelError:
+            if attempt == 1:
+                raise  # the task's own lambda0 is singular: refused
+            continue  # a singular random guess: try the next one
+        iterations += result.iterations
+        result = replace(result, attempts=attempt, total_iterations=iterations,
+                         total_elapsed=time.perf_counter() - started)
+        if on_attempt is not None:
+            on_attempt(attempt, result)
+        if result.success:
+            return result
+        results.append(result)
+    best = min(results, key=lambda r: r.error_norms[-1] if r.error_norms.size else math.inf)
+    return replace(best, attempts=attempt, total_iterations=iterations, total_elapsed=time.perf_counter() - started)
