@@ -44,7 +44,7 @@ def test_a_coarse_grid_is_refined_and_says_so(tmp_path, capsys):
     out = tmp_path / "result.npz"
     assert main(["solve", task, "--output", str(out)]) == 0
     printed = capsys.readouterr().out
-    assert "the plan misses the dense re-simulation by" in printed and "grid refined to" in printed
+    assert "the plan missed the dense re-simulation: grid refined to" in printed
     assert "status: converged" in printed and "grid refined 1x to" in printed
     with np.load(out) as r:
         assert int(r["refinements"]) == 1 and int(r["steps"]) > 60 and r["t"].shape == (int(r["steps"]) + 1,)

@@ -6,7 +6,7 @@ import numpy as np
 import pytest
 from conftest import DATA, EXAMPLES, URDF
 
-from uaplan import FourierBasis, ModelError, Problem, Robot, load_task, plan
+from uaplan import FourierBasis, ModelError, Problem, Robot, Status, load_task, plan
 from uaplan.cli import main
 from uaplan.restarts import initial_guesses
 
@@ -21,7 +21,8 @@ def test_restarts_find_a_plan_the_first_guess_misses():
     first = plan(problem)
     assert not first.success and first.attempts == 1
     seen = []
-    result = plan(problem, restarts=4, seed=0, on_attempt=lambda k, r: seen.append((k, r.success)))
+    with pytest.warns(DeprecationWarning, match="on_attempt"):  # the old hook works for one release
+        result = plan(problem, restarts=4, seed=0, on_attempt=lambda k, r: seen.append((k, r.success)))
     assert result.success and result.attempts == len(seen) >= 2
     assert seen[-1] == (result.attempts, True) and not any(ok for _, ok in seen[:-1])
     assert result.verification.bounds_held and result.verification.terminal_error < 1e-6
@@ -76,8 +77,26 @@ def test_restarts_on_the_command_line(tmp_path, capsys):
     assert main(["solve", os.path.join(EXAMPLES, "rr_friction_restarts.yaml"), "--restarts", "4",
                  "--output", str(out)]) == 0
     text = capsys.readouterr().out
-    assert "initial guess 1 of 4: stalled" in text and "initial guesses tried: 2" in text
+    assert "initial guess 2 of 4" in text and "initial guesses tried: 2" in text
     with np.load(out) as data:
         assert int(data["attempts"]) == 2 and bool(data["success"])
     with pytest.raises(SystemExit):
         main(["solve", os.path.join(EXAMPLES, "rr_friction_restarts.yaml"), "--restarts", "0"])
+
+
+def test_one_callback_names_the_attempt_and_can_stop_the_run():
+    problem = tight_rr_friction()
+    attempts = []
+    result = plan(problem, restarts=4, seed=0, callback=lambda it: attempts.append(it.attempt))
+    assert result.success and sorted(set(attempts)) == list(range(1, result.attempts + 1))
+    assert attempts == sorted(attempts)
+    # returning True, or raising StopIteration, ends the run with its own status
+    def raising(it):
+        if it.iteration >= 3:
+            raise StopIteration
+
+    for stop in (lambda it: it.iteration >= 3, raising):
+        stopped = plan(problem, restarts=4, callback=stop)
+        assert stopped.status is Status.STOPPED and not stopped.success and stopped.iterations == 3
+        assert stopped.attempts == 1 and "stopped: the callback" in stopped.message
+        assert stopped.verification.t.size > 0  # the last iterate, re-simulated

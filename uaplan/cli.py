@@ -104,18 +104,32 @@ def _count(name: str, low: int, high: int):
 
 # ------------------------------------------------------------------------------------------------
 class Progress:
-    """Per-iteration progress: one line rewritten in place on a terminal, plain lines when piped."""
+    """Per-iteration progress: one line rewritten in place on a terminal, plain lines when piped,
+    and a line where the run changes course (a new initial guess, a refined grid, the hand-over
+    from multiple to single shooting) - all from the planner's one callback.
 
-    def __init__(self, stream=None):
+    Args:
+        stream: Where to write (default standard output).
+        restarts: The initial guesses the run may try, for "initial guess k of K".
+    """
+
+    def __init__(self, stream=None, restarts: int = 1):
         self.stream = stream or sys.stdout
         self.live = hasattr(self.stream, "isatty") and self.stream.isatty()
+        self.restarts = restarts
         self._open = False  # a live line waits for its newline
         self._phase = None
+        self._attempt, self._refinement = 1, 0
 
     def __call__(self, it: Iteration) -> None:
-        if it.restart and self._phase is not None and it.phase != self._phase:
-            self.close()
-            self.stream.write(f"{self._phase} gave up after {it.iteration} iterations: {it.phase} from lambda0\n")
+        if it.attempt != self._attempt:
+            self._note(f"initial guess {it.attempt} of {self.restarts} (the previous one gave no verified plan)")
+            self._attempt, self._refinement, self._phase = it.attempt, 0, None
+        elif it.refinement != self._refinement:
+            self._note(f"the plan missed the dense re-simulation: grid refined to {it.steps} steps")
+            self._refinement = it.refinement
+        elif it.restart and self._phase is not None and it.phase != self._phase:
+            self._note(f"{self._phase} gave up after {it.iteration} iterations: {it.phase} from lambda0")
         self._phase = it.phase
         margin = "" if math.isinf(it.bound_margin) else f"  margin {it.bound_margin:+.4f}"
         line = (
@@ -128,6 +142,10 @@ class Progress:
         else:
             self.stream.write(line + "\n")
         self.stream.flush()
+
+    def _note(self, text: str) -> None:
+        self.close()
+        self.stream.write(text + "\n")
 
     def close(self) -> None:
         if self.live and self._open:
@@ -233,23 +251,8 @@ def solve_command(args: argparse.Namespace) -> int:
     progress = None
     if not args.quiet:
         print(describe(task), flush=True)
-        progress = Progress()
-
-    def on_attempt(attempt: int, result) -> None:
-        if progress is not None:
-            progress.close()
-        if args.restarts > 1 and not args.quiet:
-            print(f"initial guess {attempt} of {args.restarts}: {result.message}", flush=True)
-
-    def on_refine(steps: int, result) -> None:
-        if progress is not None:
-            progress.close()
-            print(f"the plan misses the dense re-simulation by {result.verification.terminal_error:.2e}"
-                  f"{'' if result.verification.bounds_held else ' or crosses a bound'}: "
-                  f"grid refined to {steps} steps", flush=True)
-
-    result = plan(problem, callback=progress, restarts=args.restarts, seed=args.seed, on_attempt=on_attempt,
-                  on_refine=on_refine)
+        progress = Progress(restarts=args.restarts)
+    result = plan(problem, callback=progress, restarts=args.restarts, seed=args.seed)
     if progress is not None:
         progress.close()
     print(result.summary())

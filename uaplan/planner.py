@@ -92,6 +92,12 @@ class Iteration(NamedTuple):
         restart: True for the report of a new start (single shooting from lambda0 after
             multiple shooting gave up, or a refined grid); it takes no step, so ``iteration``
             repeats the count of steps taken before it.
+        attempt: Which initial guess is being solved (1 for lambda0; ``plan(restarts=K)``).
+        refinement: How many times the grid has been refined in this attempt.
+        steps: Integration steps of the grid the iteration runs on.
+
+    The callback that receives it can end the run: returning True or raising ``StopIteration``
+    stops the planner with status ``STOPPED`` (the result holds the last iterate, re-simulated).
     """
 
     iteration: int
@@ -103,6 +109,9 @@ class Iteration(NamedTuple):
     bound_margin: float
     phase: str = "single shooting"
     restart: bool = False
+    attempt: int = 1
+    refinement: int = 0
+    steps: int = 0
 
 
 class ImbalancedJacobianPlanner:
@@ -170,7 +179,8 @@ class ImbalancedJacobianPlanner:
         phase = "multiple shooting" if shooting is self.shooting_map else "single shooting"
         if not history or restart:
             history.append((norm, 0.0))
-            self._report(self._steps_taken, norm, evaluation, 0.0, 1, phase, restart=bool(restart))
+            if self._report(self._steps_taken, norm, evaluation, 0.0, 1, phase, restart=bool(restart)):
+                return Status.STOPPED, z, evaluation
         step = StepState(settings.gamma)
         best = norm
         progressed = 0  # iterations since the best error last fell by PROGRESS
@@ -193,14 +203,16 @@ class ImbalancedJacobianPlanner:
             self._steps_taken += 1
             progressed = 0 if norm < (1.0 - PROGRESS) * best else progressed + 1
             best = min(best, norm)
-            self._report(self._steps_taken, norm, evaluation, found.alpha, found.trials, phase)
+            if self._report(self._steps_taken, norm, evaluation, found.alpha, found.trials, phase):
+                return Status.STOPPED, z, evaluation
             step.alpha = min(2.0 * found.alpha, settings.max_step) if found.downhill else 0.5 * found.alpha
         return (Status.CONVERGED if norm <= settings.tolerance else Status.MAX_ITERATIONS), z, evaluation
 
     def _lifted_phase(self, lam: np.ndarray, history):
-        """Multiple shooting from lambda0: (lambda, its single-shooting evaluation, restart) for
-        the finish, the evaluation at lambda0 with restart True where the lifted iteration gave
-        up, or None where the lifted map is not finite at its start."""
+        """Multiple shooting from lambda0: (lambda, its single-shooting evaluation, restart,
+        stopped) for the finish, the evaluation at lambda0 with restart True where the lifted
+        iteration gave up, or None where the lifted map is not finite at its start; stopped is
+        True where the callback ended the run."""
         problem, lifted = self.problem, self.shooting_map
         # nodes on the straight line to a goal state, else on lambda0's motion (a forward pass)
         motion = None if problem.target.nominal_state() is not None else self.end_point_map(lam).trajectory
@@ -211,13 +223,16 @@ class ImbalancedJacobianPlanner:
         check_gram_rank(problem, lifted.condensed_jacobian(first), first.final_state)
         status, z, _ = self._iterate(lifted, z, first, history, self.settings.max_iterations,
                                      patience=LIFTED_PATIENCE)
+        if status is Status.STOPPED:
+            lam = z[: problem.parameter_size]
+            return lam, self.end_point_map(lam), False, True
         if status is not Status.CONVERGED:  # the paper's single shooting from lambda0 instead
-            return lam, self.end_point_map(lam, jacobian=True), True
+            return lam, self.end_point_map(lam, jacobian=True), True, False
         lam = z[: problem.parameter_size]
         evaluation = self.end_point_map(lam)  # the sensitivities only if a step is needed
         if not (evaluation.finite and np.linalg.norm(self.error(evaluation)) <= self.settings.tolerance):
             evaluation = self.end_point_map(lam, jacobian=True)
-        return lam, evaluation, False
+        return lam, evaluation, False, False
 
     def solve(self) -> PlanResult:
         """Run the iteration; the result carries a status instead of raising on failure.
@@ -234,13 +249,16 @@ class ImbalancedJacobianPlanner:
         lam = np.array(problem.initial, dtype=float)
         history: list[tuple[float, float]] = []
         phase = None if self.shooting_map is None else self._lifted_phase(lam, history)
+        stopped = False
         if phase is None:  # single shooting (the paper's), or from lambda0 where the lifted map failed
             evaluation, restart = self.end_point_map(lam, jacobian=True), False
             if evaluation.finite:
                 check_gram_rank(problem, evaluation.jacobian, evaluation.final_state)
         else:
-            lam, evaluation, restart = phase
-        if evaluation.finite:
+            lam, evaluation, restart, stopped = phase
+        if stopped:
+            status = Status.STOPPED
+        elif evaluation.finite:
             budget = settings.max_iterations - sum(1 for _, step in history if step > 0)
             status, lam, evaluation = self._iterate(self.end_point_map, lam, evaluation, history, budget, restart)
         else:
@@ -252,14 +270,20 @@ class ImbalancedJacobianPlanner:
                                 verify(problem, lam))
 
     def _report(self, iteration: int, norm: float, evaluation: ShootingEvaluation, alpha: float, trials: int,
-                phase: str, restart: bool = False) -> None:
-        if self.callback is not None:
-            end_point_error = float(np.linalg.norm(self.problem.target.error(evaluation.final_state)))
-            trajectory = evaluation.trajectory
-            margin = min((b.margin(self._bounded_values(b, trajectory)) for b in self.problem.bounds),
-                         default=math.inf)
-            self.callback(Iteration(iteration, norm, end_point_error, evaluation.penalty, alpha, trials, margin,
-                                    phase, restart))
+                phase: str, restart: bool = False) -> bool:
+        """Call the callback with the iteration's record; True when it asks the run to stop."""
+        if self.callback is None:
+            return False
+        end_point_error = float(np.linalg.norm(self.problem.target.error(evaluation.final_state)))
+        trajectory = evaluation.trajectory
+        margin = min((b.margin(self._bounded_values(b, trajectory)) for b in self.problem.bounds),
+                     default=math.inf)
+        record = Iteration(iteration, norm, end_point_error, evaluation.penalty, alpha, trials, margin, phase,
+                           restart, steps=self.settings.steps)
+        try:
+            return self.callback(record) is True
+        except StopIteration:
+            return True
 
     #: Grid points at which the progress report evaluates torques (they cost a dynamics call each).
     _TORQUE_SAMPLES = 101

@@ -21,7 +21,7 @@ REFINE_AIM = 0.1
 REFINE_PROGRESS = 0.5
 
 
-def solve_refining(problem: Problem, callback: Callable[[Iteration], None] | None = None,
+def solve_refining(problem: Problem, callback: Callable[[Iteration], object] | None = None,
                    on_refine: Callable[[int, PlanResult], None] | None = None) -> PlanResult:
     """Solve on the problem's grid; while a plan converges there but fails the dense
     re-simulation (UNVERIFIED), refine the grid and continue from its lambda by single shooting
@@ -59,7 +59,8 @@ def solve_refining(problem: Problem, callback: Callable[[Iteration], None] | Non
             on_refine(problem.settings.steps, result)
         offset = sum(int(np.count_nonzero(s)) for s in steps)  # reports count steps taken
         numbered = None if callback is None else (
-            lambda it, k=offset: callback(it._replace(iteration=it.iteration + k, restart=it.restart or it.step == 0)))
+            lambda it, k=offset, r=done: callback(it._replace(iteration=it.iteration + k, refinement=r,
+                                                              restart=it.restart or it.step == 0)))
         result = ImbalancedJacobianPlanner(problem, numbered).solve()
         norms.append(result.error_norms)
         steps.append(result.step_sizes)

@@ -8,6 +8,7 @@ from __future__ import annotations
 
 import math
 import time
+import warnings
 from dataclasses import replace
 from typing import Callable
 
@@ -18,7 +19,7 @@ from .errors import ModelError, ProblemError, shorten
 from .planner import Iteration
 from .problem import Problem
 from .refinement import solve_refining
-from .result import PlanResult
+from .result import PlanResult, Status
 
 
 def initial_guesses(problem: Problem, count: int, seed: int = 0) -> list[np.ndarray]:
@@ -39,7 +40,7 @@ def initial_guesses(problem: Problem, count: int, seed: int = 0) -> list[np.ndar
 
 def plan(
     problem: Problem,
-    callback: Callable[[Iteration], None] | None = None,
+    callback: Callable[[Iteration], object] | None = None,
     restarts: int = 1,
     seed: int = 0,
     on_attempt: Callable[[int, PlanResult], None] | None = None,
@@ -49,12 +50,16 @@ def plan(
 
     Args:
         problem: The constrained motion planning problem.
-        callback: Optional progress callback, called with an :class:`Iteration` per iteration.
+        callback: Called with an :class:`Iteration` after lambda0 and every iteration; the
+            record names the attempt, the refinement and the phase.  Returning True or raising
+            ``StopIteration`` ends the run with status ``STOPPED`` (no further guess is tried).
         restarts: Initial guesses to try, the first being ``problem.initial`` (see
             :func:`initial_guesses`); the first verified plan is kept.
         seed: Seed of the random guesses.
-        on_attempt: Called with (attempt number, result) after each attempt.
-        on_refine: Called with (new steps, unverified result) before each grid refinement
+        on_attempt: Deprecated (use ``callback``: its record has ``attempt``): called with
+            (attempt number, result) after each attempt.
+        on_refine: Deprecated (use ``callback``: its record has ``refinement``): called with
+            (new steps, unverified result) before each grid refinement
             (see :func:`solve_refining`).
 
     Returns:
@@ -68,13 +73,18 @@ def plan(
     for name, hook in (("callback", callback), ("on_attempt", on_attempt), ("on_refine", on_refine)):
         if hook is not None and not callable(hook):
             raise ProblemError.of(name, hook, "must be callable or None")
+        if hook is not None and name != "callback":
+            warnings.warn(f"plan({name}=...) is deprecated and will be removed in the next release: the one "
+                          "callback's Iteration record carries the attempt and the refinement", DeprecationWarning,
+                          stacklevel=2)
     guesses = initial_guesses(problem, restarts, seed)
     started = time.perf_counter()
     results, iterations = [], 0
     for attempt, guess in enumerate(guesses, start=1):
         trial = problem if attempt == 1 else replace(problem, initial=guess)
         try:
-            result = solve_refining(trial, callback, on_refine)
+            numbered = None if callback is None else (lambda it, k=attempt: callback(it._replace(attempt=k)))
+            result = solve_refining(trial, numbered, on_refine)
         except ModelError:
             if attempt == 1:
                 raise  # the task's own lambda0 is singular: refused
@@ -84,7 +94,7 @@ def plan(
                          total_elapsed=time.perf_counter() - started)
         if on_attempt is not None:
             on_attempt(attempt, result)
-        if result.success:
+        if result.success or result.status is Status.STOPPED:
             return result
         results.append(result)
     best = min(results, key=lambda r: r.error_norms[-1] if r.error_norms.size else math.inf)

@@ -27,6 +27,7 @@ class Status(enum.Enum):
     STALLED = "stalled"
     DIVERGED = "diverged"
     UNVERIFIED = "unverified"
+    STOPPED = "stopped"
 
 
 #: What each status means, in words.
@@ -39,6 +40,8 @@ MESSAGES = {
     Status.UNVERIFIED: "converged on the integration grid, but the dense re-simulation misses the goal or a bound, "
     "also on the refined grids (the re-simulation's message says why; a finer grid no longer helped, or the motion "
     "is beyond the re-simulation's budget)",
+    Status.STOPPED: "stopped: the callback ended the run (returned True or raised StopIteration); the result holds "
+    "the last iterate, re-simulated",
 }
 
 
