@@ -22,6 +22,7 @@ from typing import Sequence
 import numpy as np
 from scipy.special import expit
 
+from . import validation
 from .errors import ProblemError, shorten
 
 #: What a bound may act on: a state component, a control, or an actuator torque.
@@ -52,8 +53,7 @@ class Bound:
             reason = f"must be one of {', '.join(KINDS)}"
             raise ProblemError(f"bound {shorten(self.label)}: kind {reason}, got {shorten(self.kind)}", "kind",
                                self.kind, reason)
-        if isinstance(self.index, bool) or not isinstance(self.index, (int, np.integer)) or self.index < 0:
-            raise ProblemError.of("index", self.index, f"bound {shorten(self.label)}: must be an integer >= 0")
+        validation.integer("index", self.index, 0, 2**31 - 1)
         if not isinstance(self.label, str):
             raise ProblemError.of("label", self.label, "must be a string")
         for name, none in (("lower", -math.inf), ("upper", math.inf)):

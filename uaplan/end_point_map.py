@@ -20,6 +20,7 @@ from typing import NamedTuple
 
 import numpy as np
 
+from . import limits, validation
 from .bases import ControlBasis
 from .constraints import Penalty
 from .control_system import ControlSystem
@@ -94,8 +95,7 @@ class EndPointMap:
         t_start: float = 0.0,
         t_stop: float | None = None,
     ):
-        if isinstance(steps, bool) or not isinstance(steps, (int, np.integer)) or steps < 1:
-            raise ValueError(f"steps must be a positive integer, got {steps!r}")
+        validation.integer("steps", steps, 1, limits.STEPS)
         self.system = system
         self.basis = basis
         self.penalty = penalty

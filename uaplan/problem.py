@@ -6,7 +6,6 @@ system (5), the bounds (6) and the solver settings, and builds the end-point map
 
 from __future__ import annotations
 
-import math
 from dataclasses import dataclass, field, replace
 from typing import Mapping, Sequence
 
@@ -17,7 +16,7 @@ from .bases import ControlBasis
 from .constraints import Bound, Penalty
 from .control_system import ControlSystem
 from .end_point_map import EndPointMap
-from . import limits
+from . import limits, validation
 from .errors import ProblemError, shorten
 from .goals import Goal, StateGoal
 from .integrators import INTEGRATORS
@@ -66,30 +65,14 @@ class SolverSettings:
     refinements: int = 3
 
     def __post_init__(self):
-        def number(name, low, high, integer=False):
-            value = getattr(self, name)
-            if integer:
-                ok = isinstance(value, (int, np.integer)) and not isinstance(value, bool) and low <= value <= high
-                what = "an integer"
-            else:
-                ok = (isinstance(value, (int, float, np.floating, np.integer)) and not isinstance(value, bool)
-                      and math.isfinite(value) and low <= value <= high)
-                what = "a number"
-            if not ok:
-                interval = f"[{low:g}, {high:g}]" if low > tiny or integer else f"(0, {high:g}]"
-                raise ProblemError.of(name, value, f"must be {what} in {interval}")
-
-        tiny = 5e-324  # the positive numbers: > 0
-        number("gamma", tiny, limits.MAX_STEP)
-        number("tolerance", *limits.TOLERANCE)
-        number("beta", tiny, limits.BETA)
-        number("regularization", tiny, limits.REGULARIZATION)
-        number("max_step", tiny, limits.MAX_STEP)
-        number("penalty_target", tiny, 1.0 - 1e-12)
-        number("max_iterations", 1, limits.ITERATIONS, integer=True)
-        number("steps", 1, limits.STEPS, integer=True)
-        number("segments", 1, limits.SEGMENTS, integer=True)
-        number("refinements", 0, limits.REFINEMENTS, integer=True)
+        tiny = validation.TINY  # the positive numbers: > 0
+        for name, low, high in (("gamma", tiny, limits.MAX_STEP), ("tolerance", *limits.TOLERANCE),
+                                ("beta", tiny, limits.BETA), ("regularization", tiny, limits.REGULARIZATION),
+                                ("max_step", tiny, limits.MAX_STEP), ("penalty_target", tiny, 1.0 - 1e-12)):
+            validation.number(name, getattr(self, name), low, high)
+        for name, low, high in (("max_iterations", 1, limits.ITERATIONS), ("steps", 1, limits.STEPS),
+                                ("segments", 1, limits.SEGMENTS), ("refinements", 0, limits.REFINEMENTS)):
+            validation.integer(name, getattr(self, name), low, high)
         if self.gamma > self.max_step:
             raise ProblemError.of("gamma", self.gamma, f"must not exceed max_step = {self.max_step}")
         if self.segments > self.steps:

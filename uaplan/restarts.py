@@ -14,8 +14,8 @@ from typing import Callable
 
 import numpy as np
 
-from . import limits
-from .errors import ModelError, ProblemError, shorten
+from . import limits, validation
+from .errors import ModelError, ProblemError
 from .planner import Iteration
 from .problem import Problem
 from .refinement import solve_refining
@@ -27,11 +27,8 @@ def initial_guesses(problem: Problem, count: int, seed: int = 0) -> list[np.ndar
 
     Each random guess adds normal noise, scaled like lambda0 (at least 1), to every coefficient.
     """
-    if isinstance(count, bool) or not isinstance(count, (int, np.integer)) or not 1 <= count <= limits.RESTARTS:
-        raise ProblemError(f"restarts must be a positive integer of at most {limits.RESTARTS}, got {shorten(count)}",
-                           "restarts", count, f"must be a positive integer of at most {limits.RESTARTS}")
-    if isinstance(seed, bool) or not isinstance(seed, (int, np.integer)) or not 0 <= seed <= limits.SEED:
-        raise ProblemError.of("seed", seed, f"must be an integer in [0, {limits.SEED}]")
+    validation.integer("restarts", count, 1, limits.RESTARTS)
+    validation.integer("seed", seed, 0, limits.SEED)
     rng = np.random.default_rng(seed)
     base = np.asarray(problem.initial, float)
     scale = max(1.0, float(np.abs(base).max()))

@@ -21,6 +21,7 @@ from typing import NamedTuple
 
 import numpy as np
 
+from . import limits, validation
 from .end_point_map import Trajectory
 
 
@@ -69,8 +70,7 @@ class ShootingMap:
     """
 
     def __init__(self, problem, segments: int):
-        if isinstance(segments, bool) or not isinstance(segments, (int, np.integer)) or segments < 1:
-            raise ValueError(f"segments must be a positive integer, got {segments!r}")
+        validation.integer("segments", segments, 1, limits.SEGMENTS)
         self.problem = problem
         self.segments = int(segments)
         settings = problem.settings

@@ -13,8 +13,8 @@ import math
 import numpy as np
 import numpy.typing as npt
 
-from .. import limits
-from ..errors import ProblemError, shorten
+from .. import limits, validation
+from ..errors import ProblemError
 
 
 class ControlBasis(abc.ABC):
@@ -65,8 +65,4 @@ class ControlBasis(abc.ABC):
 
 def check_count(name: str, value, minimum: int, maximum: int) -> int:
     """``value`` as an int in [minimum, maximum], or ProblemError naming ``name``."""
-    if isinstance(value, bool) or not isinstance(value, (int, np.integer)) or not minimum <= value <= maximum:
-        what = "a positive integer" if minimum == 1 else f"an integer >= {minimum}"
-        raise ProblemError(f"{name} must be {what} and at most {maximum}, got {shorten(value)}", name, value,
-                           f"must be {what} and at most {maximum}")
-    return int(value)
+    return validation.integer(name, value, minimum, maximum)
