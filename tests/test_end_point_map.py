@@ -38,8 +38,8 @@ def test_jacobian_is_derivative_of_discrete_map(name, integrator, rng):
     traj = end_point_map(lam, jacobian=True)
     assert traj.penalty > 1e-4, "the test needs an active penalty"
 
-    def outputs(l):
-        t = end_point_map(l)
+    def outputs(parameters):
+        t = end_point_map(parameters)
         return np.concatenate((t.final_state, [t.penalty, t.regularization]))
 
     J = np.vstack((traj.jacobian, traj.penalty_gradient, traj.regularization_gradient))

@@ -200,7 +200,8 @@ def describe(task: Task) -> str:
     else:
         lines.append("bounds: none")
     s = problem.settings
-    lines.append(f"solver: gamma {s.gamma:g}, tolerance {s.tolerance:g}, {s.integrator} x {s.steps} steps, beta {s.beta:g}, "
+    lines.append(f"solver: gamma {s.gamma:g}, tolerance {s.tolerance:g}, {s.integrator} x {s.steps} steps, "
+                 f"beta {s.beta:g}, "
                  f"max_iterations {s.max_iterations}, {problem.end_point_map().kernel} kernel"
                  + (f", multiple shooting over {s.segments} segments" if s.segments > 1 else "")
                  + (f", up to {s.refinements} grid refinements" if s.refinements else ""))

@@ -61,7 +61,8 @@ class Bound:
             if value is None:  # no limit on that side
                 value = none
             if isinstance(value, bool) or not isinstance(value, (int, float, np.integer, np.floating)):
-                raise ProblemError.of(name, value, f"bound {shorten(self.label)}: must be a number (or None for no limit)")
+                raise ProblemError.of(name, value,
+                                      f"bound {shorten(self.label)}: must be a number (or None for no limit)")
             if math.isnan(value):
                 raise ProblemError.of(name, value, f"bound {shorten(self.label)}: NaN limit")
             object.__setattr__(self, name, float(value))

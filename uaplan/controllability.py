@@ -50,7 +50,8 @@ def check_gram_rank(problem: "Problem", jacobian: np.ndarray, end_point: np.ndar
         coarse = (f"; the grid of {steps} steps may be too coarse for the basis (raise solver.steps)"
                   if steps < 10 * problem.basis.n_functions else "")
         raise ControllabilityError(
-            f"{shown_path(problem.robot.source)}: the Gram matrix (9) along lambda0 has rank {rank} of {n}: the inertial "
+            f"{shown_path(problem.robot.source)}: the Gram matrix (9) along lambda0 has rank {rank} of {n}: "
+            "the inertial "
             f"coupling cannot move {', '.join(lost)} ({', '.join(names)}) from this start; "
             f"check the passive joints' axes and masses, or try another control.initial, basis or horizon{coarse}",
             rank, n, lost)

@@ -39,6 +39,13 @@ def shorten(value: Any) -> str:
     return text if len(text) <= SHOWN_LENGTH else text[: SHOWN_LENGTH - 3] + "..."
 
 
+def listing(names, most: int = 20) -> str:
+    """Names joined by commas, at most ``most`` of them (then how many more)."""
+    names = [str(n) for n in names]
+    shown = ", ".join(shorten(n)[1:-1] if len(n) > 40 else n for n in names[:most])
+    return shown + (f", ... ({len(names) - most} more)" if len(names) > most else "")
+
+
 def shorten_text(text: str, length: int = 300) -> str:
     """A message of a third party (YAML, urdfdom), cut to ``length`` characters."""
     return text if len(text) <= length else text[: length - 3] + "..."

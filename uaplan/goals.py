@@ -18,7 +18,7 @@ import numpy as np
 import numpy.typing as npt
 import pinocchio as pin
 
-from .errors import ModelError, shorten, shown_path
+from .errors import ModelError, listing, shorten, shown_path
 from .robot import Robot
 
 AXES = "xyz"
@@ -124,9 +124,11 @@ class FrameGoal(Goal):
             raise ModelError.of("frame", frame, "must be the name of a frame (a URDF link or joint)")
         if not model.existFrame(frame):
             names = sorted({f.name for f in model.frames if f.name != "universe"})
-            raise ModelError(f"{shown_path(robot.source)}: no frame {shorten(frame)} (frames: {', '.join(names)})", "frame", frame)
+            raise ModelError(f"{shown_path(robot.source)}: no frame {shorten(frame)} (frames: {listing(names)})",
+                             "frame", frame)
         if not isinstance(axes, str) or not axes or any(a not in AXES for a in axes) or len(set(axes)) != len(axes):
-            raise ModelError(f"axes must be distinct world axes among x, y, z (e.g. 'xz'), got {shorten(axes)}", "axes", axes)
+            raise ModelError(f"axes must be distinct world axes among x, y, z (e.g. 'xz'), got {shorten(axes)}",
+                             "axes", axes)
         if isinstance(rest, str):
             rest = [rest]
         for i, name in enumerate(rest):

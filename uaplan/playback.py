@@ -62,7 +62,8 @@ def geometry_models(urdf: str):
     for geometry in visual_model.geometryObjects:
         mesh = getattr(geometry, "meshPath", "")
         if mesh and not os.path.isfile(mesh) and not mesh.startswith(("BOX", "SPHERE", "CYLINDER", "CAPSULE")):
-            raise ModelError(f"visual geometry of {shown_path(urdf)}: mesh {shown_path(mesh)} of {shorten(geometry.name)} does not exist")
+            raise ModelError(f"visual geometry of {shown_path(urdf)}: mesh {shown_path(mesh)} of "
+                             f"{shorten(geometry.name)} does not exist")
     return collision_model, visual_model
 
 

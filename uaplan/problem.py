@@ -118,7 +118,8 @@ class Problem:
 
     def __post_init__(self):
         if not isinstance(self.robot, Robot):
-            raise ProblemError.of("robot", self.robot, "must be a uaplan.Robot, e.g. Robot.from_urdf(path, passive=[...])")
+            raise ProblemError.of("robot", self.robot,
+                                  "must be a uaplan.Robot, e.g. Robot.from_urdf(path, passive=[...])")
         if not isinstance(self.basis, ControlBasis):
             raise ProblemError.of("basis", self.basis, "must be a control basis such as "
                                                        "FourierBasis(harmonics=4, horizon=2.0)")
@@ -177,7 +178,8 @@ class Problem:
         steps, functions = self.settings.steps, self.basis.n_functions
         if steps < functions:
             raise ProblemError.of("settings.steps", steps, f"must be at least the {functions} basis functions of "
-                                                           f"{shorten(self.basis)}: a coarser grid does not see the control")
+                                                           f"{shorten(self.basis)}: a coarser grid does not see "
+                                                           "the control")
         table = steps * INTEGRATORS[self.settings.integrator].stages * functions
         if table > limits.GRID_TABLE:
             raise ProblemError.of("settings.steps", steps,

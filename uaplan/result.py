@@ -170,7 +170,8 @@ class PlanResult:
         lines = [
             f"status: {self.message}",
             work
-            + (f", grid refined {self.refinements}x to {self.problem.settings.steps} steps" if self.refinements else ""),
+            + (f", grid refined {self.refinements}x to {self.problem.settings.steps} steps"
+               if self.refinements else ""),
             f"error norm (planner): {self.error_norms[-1]:.3e}" if self.error_norms.size else "error norm: n/a",
             f"terminal error (dense re-simulation): {v.terminal_error:.3e}",
         ]

@@ -24,7 +24,7 @@ import numpy.typing as npt
 import pinocchio as pin
 
 from . import limits
-from .errors import ModelError, shorten, shorten_text, shown_path
+from .errors import ModelError, listing, shorten, shorten_text, shown_path
 
 EXAMPLE_ROBOT_DATA_PREFIX = "example-robot-data:"
 
@@ -93,7 +93,8 @@ def resolve_urdf(urdf: str) -> str:
         kind = "a directory" if stat.S_ISDIR(info.st_mode) else "not a regular file"
         raise ModelError(f"URDF {shown_path(urdf)} is {kind}")
     if info.st_size > limits.URDF_FILE_BYTES:
-        raise ModelError(f"URDF {shown_path(urdf)} has {info.st_size} bytes, more than the limit of {limits.URDF_FILE_BYTES}")
+        raise ModelError(f"URDF {shown_path(urdf)} has {info.st_size} bytes, more than the limit of "
+                         f"{limits.URDF_FILE_BYTES}")
     return urdf
 
 
@@ -127,7 +128,8 @@ def load_model(urdf: str) -> "pin.Model":
             failure = e
     if failure is not None:
         detail = "; ".join(printed[:2]) or str(failure)
-        raise ModelError(f"URDF {shown_path(urdf)} could not be parsed by Pinocchio: {shorten_text(detail)}") from failure
+        raise ModelError(f"URDF {shown_path(urdf)} could not be parsed by Pinocchio: "
+                         f"{shorten_text(detail)}") from failure
     return model
 
 
@@ -165,10 +167,11 @@ class Robot:
         passive = list(passive)
         for i, p in enumerate(passive):
             if p not in names:
-                raise ModelError(f"{shown_path(source)}: passive joint {shorten(p)} not in the model (joints: {', '.join(names)})",
+                raise ModelError(f"{shown_path(source)}: passive joint {shorten(p)} not in the model "
+                                 f"(joints: {listing(names)})",
                                  f"passive[{i}]", p)
         if not passive:
-            raise ModelError(f"{shown_path(source)}: the passive list names no joint (joints: {', '.join(names)})",
+            raise ModelError(f"{shown_path(source)}: the passive list names no joint (joints: {listing(names)})",
                              "passive", passive)
         if len(set(passive)) == len(names):
             raise ModelError(
@@ -189,11 +192,13 @@ class Robot:
         for j in range(1, self.model.njoints):
             inertia = self.model.inertias[j]
             if not (np.isfinite(inertia.mass) and inertia.mass >= 0):
-                raise ModelError(f"{shown_path(source)}: the link after joint {shorten(names[j - 1])} has mass {inertia.mass:g}; "
+                raise ModelError(f"{shown_path(source)}: the link after joint {shorten(names[j - 1])} has mass "
+                                 f"{inertia.mass:g}; "
                                  "a mass must be >= 0")
             eig = np.linalg.eigvalsh(0.5 * (inertia.inertia + inertia.inertia.T))
             if not (np.all(np.isfinite(eig)) and eig.min() >= -1e-12 * max(1.0, abs(eig).max())):
-                raise ModelError(f"{shown_path(source)}: the link after joint {shorten(names[j - 1])} has an inertia tensor that is not "
+                raise ModelError(f"{shown_path(source)}: the link after joint {shorten(names[j - 1])} has an "
+                                 "inertia tensor that is not "
                                  f"positive semi-definite (eigenvalues {', '.join(f'{v:.3g}' for v in eig)})")
 
         if friction is not None and not isinstance(friction, Mapping):
@@ -202,10 +207,12 @@ class Robot:
             for name, value in friction.items():
                 if name not in names:
                     raise ModelError(
-                        f"{shown_path(source)}: friction names joint {shorten(name)}, not in the model (joints: {', '.join(names)})",
+                        f"{shown_path(source)}: friction names joint {shorten(name)}, not in the model "
+                        f"(joints: {listing(names)})",
                         f"friction.{name}", value)
                 if isinstance(value, bool) or not isinstance(value, (int, float, np.integer, np.floating)):
-                    raise ModelError(f"{shown_path(source)}: friction of {shorten(name)} must be a number >= 0, got {shorten(value)}",
+                    raise ModelError(f"{shown_path(source)}: friction of {shorten(name)} must be a number >= 0, "
+                                     f"got {shorten(value)}",
                                      f"friction.{name}", value)
                 value = float(value)
                 if not np.isfinite(value) or value < 0:
@@ -215,7 +222,8 @@ class Robot:
         for joint in self.joints:
             damping = float(self.model.damping[joint.idx_v])
             if not (np.isfinite(damping) and damping >= 0):
-                raise ModelError(f"{shown_path(source)}: joint {shorten(joint.name)} has <dynamics damping=\"{damping:g}\"> in the URDF; "
+                raise ModelError(f"{shown_path(source)}: joint {shorten(joint.name)} has "
+                                 f"<dynamics damping=\"{damping:g}\"> in the URDF; "
                                  "viscous friction must be >= 0 (robot.friction overrides it)")
         if gravity is not None:
             try:
@@ -223,7 +231,8 @@ class Robot:
             except (TypeError, ValueError):
                 g = np.zeros(0)
             if g.shape != (3,) or not np.all(np.isfinite(g)):
-                raise ModelError(f"{shown_path(source)}: gravity must be three finite numbers, got {shorten(gravity)}", "gravity", gravity)
+                raise ModelError(f"{shown_path(source)}: gravity must be three finite numbers, got {shorten(gravity)}",
+                                 "gravity", gravity)
             self.model.gravity.linear = g
         self.data = self.model.createData()
 
