@@ -147,7 +147,7 @@ def test_nodes_whose_motion_is_not_finite_hand_over_to_single_shooting():
 
 def test_a_lifted_iteration_without_progress_hands_over_to_single_shooting_from_lambda0():
     # the acrobot swing-up: multiple shooting stays at an error of 3.4 from its 19th iteration
-    from uaplan.planner import LIFTED_PATIENCE
+    from uaplan.handover import LIFTED_PATIENCE
 
     problem = load_task(os.path.join(EXAMPLES, "acrobot_swing_up.yaml")).problem
     single = plan(problem)

@@ -34,9 +34,8 @@ binds.  The changes, and why each is there:
 * **Forward trials.**  While trial steps tend to fail, or when quadratic convergence predicts
   the last step, trials are integrated without the sensitivities (a third of the cost) and the
   Jacobian once, at the step taken, if it is still needed.
-* **Handover.**  Multiple shooting (``segments`` > 1) that stalls, or goes ``LIFTED_PATIENCE``
-  iterations without lowering its best error, gives way to the paper's single shooting from
-  lambda0 (the acrobot swing-up: no progress after 19 lifted iterations, 8 single-shooting ones).
+* **Handover.**  Multiple shooting (``segments`` > 1) that stops making progress gives way to the
+  paper's single shooting from lambda0 (:mod:`uaplan.handover`).
 * **Grid refinement.**  A plan that converges on its grid but fails the dense re-simulation is
   continued on a finer grid (:func:`uaplan.refinement.solve_refining`), the steps grown as the integrator's order
   predicts for the missed error.
@@ -58,6 +57,7 @@ from typing import Callable, NamedTuple
 import numpy as np
 
 from .controllability import check_gram_rank
+from .handover import lifted_phase
 from .end_point_map import Trajectory
 from .problem import Problem
 from .result import PlanResult, Status
@@ -67,10 +67,8 @@ from .verification import verify
 
 #: The penalty row enters J once the penalty exceeds this fraction of its target P*.
 ROW_ACTIVATION = 1e-2
-#: The multiple-shooting iteration hands over to single shooting from lambda0 after this many
-#: iterations without lowering its best error by PROGRESS (the acrobot swing-up: best error 3.4
-#: from iteration 19 on; the slowest lifted run that converges waits 74).
-LIFTED_PATIENCE = 100
+#: An iteration "progresses" when it lowers the best error by this fraction (the hand-over's
+#: patience counts the iterations that do not: :mod:`uaplan.handover`).
 PROGRESS = 1e-3
 #: Singular values of J below this fraction of the largest are discarded.
 RCOND = 1e-13
@@ -167,7 +165,7 @@ class ImbalancedJacobianPlanner:
         d, *_ = np.linalg.lstsq(J, -e[: J.shape[0]], rcond=RCOND)
         return d
 
-    def _iterate(self, shooting, z, evaluation, history, budget, restart=False, patience=None):
+    def iterate(self, shooting, z, evaluation, history, budget, restart=False, patience=None):
         """The iteration (19) on ``shooting`` from z: (status, z, evaluation) after at most
         ``budget`` iterations; ``history`` collects (norm, step) pairs and numbers the reports
         (z's own entry, step 0, when the history is empty or on a ``restart``).  With
@@ -208,32 +206,6 @@ class ImbalancedJacobianPlanner:
             step.alpha = min(2.0 * found.alpha, settings.max_step) if found.downhill else 0.5 * found.alpha
         return (Status.CONVERGED if norm <= settings.tolerance else Status.MAX_ITERATIONS), z, evaluation
 
-    def _lifted_phase(self, lam: np.ndarray, history):
-        """Multiple shooting from lambda0: (lambda, its single-shooting evaluation, restart,
-        stopped) for the finish, the evaluation at lambda0 with restart True where the lifted
-        iteration gave up, or None where the lifted map is not finite at its start; stopped is
-        True where the callback ended the run."""
-        problem, lifted = self.problem, self.shooting_map
-        # nodes on the straight line to a goal state, else on lambda0's motion (a forward pass)
-        motion = None if problem.target.nominal_state() is not None else self.end_point_map(lam).trajectory
-        z = lifted.initial_point(lam, motion)
-        first = lifted(z, jacobian=True)
-        if not first.finite:
-            return None
-        check_gram_rank(problem, lifted.condensed_jacobian(first), first.final_state)
-        status, z, _ = self._iterate(lifted, z, first, history, self.settings.max_iterations,
-                                     patience=LIFTED_PATIENCE)
-        if status is Status.STOPPED:
-            lam = z[: problem.parameter_size]
-            return lam, self.end_point_map(lam), False, True
-        if status is not Status.CONVERGED:  # the paper's single shooting from lambda0 instead
-            return lam, self.end_point_map(lam, jacobian=True), True, False
-        lam = z[: problem.parameter_size]
-        evaluation = self.end_point_map(lam)  # the sensitivities only if a step is needed
-        if not (evaluation.finite and np.linalg.norm(self.error(evaluation)) <= self.settings.tolerance):
-            evaluation = self.end_point_map(lam, jacobian=True)
-        return lam, evaluation, False, False
-
     def solve(self) -> PlanResult:
         """Run the iteration; the result carries a status instead of raising on failure.
 
@@ -248,7 +220,7 @@ class ImbalancedJacobianPlanner:
         started = time.perf_counter()
         lam = np.array(problem.initial, dtype=float)
         history: list[tuple[float, float]] = []
-        phase = None if self.shooting_map is None else self._lifted_phase(lam, history)
+        phase = None if self.shooting_map is None else lifted_phase(self, lam, history)
         stopped = False
         if phase is None:  # single shooting (the paper's), or from lambda0 where the lifted map failed
             evaluation, restart = self.end_point_map(lam, jacobian=True), False
@@ -260,7 +232,7 @@ class ImbalancedJacobianPlanner:
             status = Status.STOPPED
         elif evaluation.finite:
             budget = settings.max_iterations - sum(1 for _, step in history if step > 0)
-            status, lam, evaluation = self._iterate(self.end_point_map, lam, evaluation, history, budget, restart)
+            status, lam, evaluation = self.iterate(self.end_point_map, lam, evaluation, history, budget, restart)
         else:
             status = Status.DIVERGED
         elapsed = time.perf_counter() - started

@@ -1,0 +1,48 @@
+"""The hand-over from multiple to single shooting.
+
+With ``solver.segments`` > 1 the planner first iterates on the lifted map of
+:mod:`uaplan.shooting` (lambda and the node states), then finishes on the paper's single
+shooting from the lambda it found, so that lambda alone is the plan.  Where the lifted
+iteration gives up - it stalls, or goes ``LIFTED_PATIENCE`` iterations without lowering its
+best error - single shooting starts over from lambda0 instead (the acrobot swing-up: no progress
+after 19 lifted iterations, then 8 single-shooting ones).
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from .controllability import check_gram_rank
+from .result import Status
+
+#: The multiple-shooting iteration hands over to single shooting from lambda0 after this many
+#: iterations without lowering its best error by ``planner.PROGRESS`` (the acrobot swing-up: best
+#: error 3.4 from iteration 19 on; the slowest lifted run that converges waits 74).
+LIFTED_PATIENCE = 100
+
+
+def lifted_phase(planner, lam: np.ndarray, history):
+    """Multiple shooting from lambda0: (lambda, its single-shooting evaluation, restart,
+    stopped) for the finish, the evaluation at lambda0 with restart True where the lifted
+    iteration gave up, or None where the lifted map is not finite at its start; stopped is
+    True where the callback ended the run."""
+    problem, lifted = planner.problem, planner.shooting_map
+    # nodes on the straight line to a goal state, else on lambda0's motion (a forward pass)
+    motion = None if problem.target.nominal_state() is not None else planner.end_point_map(lam).trajectory
+    z = lifted.initial_point(lam, motion)
+    first = lifted(z, jacobian=True)
+    if not first.finite:
+        return None
+    check_gram_rank(problem, lifted.condensed_jacobian(first), first.final_state)
+    status, z, _ = planner.iterate(lifted, z, first, history, planner.settings.max_iterations,
+                                   patience=LIFTED_PATIENCE)
+    if status is Status.STOPPED:
+        lam = z[: problem.parameter_size]
+        return lam, planner.end_point_map(lam), False, True
+    if status is not Status.CONVERGED:  # the paper's single shooting from lambda0 instead
+        return lam, planner.end_point_map(lam, jacobian=True), True, False
+    lam = z[: problem.parameter_size]
+    evaluation = planner.end_point_map(lam)  # the sensitivities only if a step is needed
+    if not (evaluation.finite and np.linalg.norm(planner.error(evaluation)) <= planner.settings.tolerance):
+        evaluation = planner.end_point_map(lam, jacobian=True)
+    return lam, evaluation, False, False
