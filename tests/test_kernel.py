@@ -67,3 +67,51 @@ def test_compiled_kernel_reports_non_finite_motion():
     lam = np.zeros(problem.parameter_size)
     lam[0] = 1e200
     assert not problem.end_point_map()(lam, jacobian=True).finite
+
+
+# ---- the codes shared across the boundary ---------------------------------------------------------
+def test_the_kernel_exports_its_codes_and_refuses_unknown_ones():
+    from uaplan import kernel
+    from uaplan.constraints import KINDS
+
+    compiled = kernel._kernel
+    assert set(compiled.JOINT_KINDS) == set(kernel.JOINT_KIND_NAMES)
+    assert set(compiled.BOUND_KINDS) == set(KINDS)
+    assert set(compiled.BASIS_KINDS) == {"fourier", "legendre", "bspline"}
+    robot = pr_robot(0.02)
+    built = kernel.select(robot, "compiled")
+    steps, stages, nf = 10, 4, 3
+    args = (np.zeros((steps * stages, 1)), np.zeros((steps * stages, nf)), np.zeros((4, 4)), np.ones(4) / 4, 0.1,
+            np.zeros(4))
+    with pytest.raises(ValueError, match="unknown bound kind code 7"):
+        built.integrate(*args, [7], [0], np.zeros(1), np.ones(1), 100.0, False, False)
+    with pytest.raises(ValueError, match="unknown basis kind code 9"):
+        built.resimulate(np.zeros((1, 3)), 9, np.ones(1), 1.0, np.zeros(4), 1e-11, 1e-12, np.linspace(0, 1, 3),
+                         np.zeros((16, 16)), np.zeros(12), np.zeros(16), np.zeros(13), np.zeros(13), np.zeros((4, 16)),
+                         False, 10, 1.0)
+
+
+def test_a_bound_kind_the_kernel_lacks_runs_in_python_or_is_refused(monkeypatch):
+    from uaplan import ProblemError, kernel
+
+    robot = rr_robot(0.15)
+    bounds = [Bound(0, -3.0, 3.0, "shoulder.torque", "torque")]
+    problem = Problem(robot, [0, 0, 0.5, 0], [0, 0, -0.5, 0], FourierBasis(2, 1.0), bounds,
+                      settings=SolverSettings(steps=50))
+    assert problem.end_point_map().kernel == "compiled"
+    monkeypatch.setattr(kernel._kernel, "BOUND_KINDS", {"state": 0, "control": 1})  # a kernel without torques
+    assert problem.end_point_map().kernel == "python"
+    with pytest.raises(ProblemError, match="no torque bounds") as info:
+        problem.with_settings(kernel="compiled").end_point_map()
+    assert info.value.argument == "settings.kernel"
+
+
+def test_a_kernel_whose_dynamics_disagree_is_not_used():
+    from uaplan import kernel
+
+    robot = pr_robot(0.02)
+    good = kernel.compiled_kernel(robot)
+    assert kernel.spot_check(good, robot)
+    heavier = pr_robot(0.02)
+    heavier.model.inertias[2].mass = 0.2  # the compiled model is built from this one, the check from robot's
+    assert not kernel.spot_check(kernel.compiled_kernel(heavier), robot)

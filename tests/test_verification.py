@@ -88,11 +88,12 @@ def test_the_spot_check_catches_wrong_dynamics():
 @needs_kernel
 def test_compiled_resimulation_reports_a_motion_that_is_not_finite():
     from uaplan import dop853 as c
+    from uaplan.kernel import basis_code
 
     problem, lam = planned("pr_friction.yaml")
     coefficients = lam.copy().reshape(1, -1)
     coefficients[0, 3] = np.inf
-    kind, params = problem.basis.compiled_spec()
+    kind, params = basis_code(problem.basis)
     kernel = verification._compiled(problem)
     *_, failure = kernel.resimulate(coefficients, kind, np.asarray(params, float), problem.horizon,
                                     np.asarray(problem.start, float), 1e-11, 1e-12, np.linspace(0, 1, 11),

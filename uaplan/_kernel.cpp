@@ -30,7 +30,17 @@ using IndexVector = std::vector<Index>;
 
 namespace {
 
+// The codes shared with Python: defined here only, exported as the module's JOINT_KINDS,
+// BOUND_KINDS and BASIS_KINDS (names as uaplan uses them), which uaplan/kernel.py maps names
+// through and checks at import.  An unknown code raises; no branch reads it as another kind.
 enum JointKind { REVOLUTE = 0, PRISMATIC = 1, CONTINUOUS = 2 };
+enum BoundKind { STATE = 0, CONTROL = 1, TORQUE = 2 };
+enum BasisKind { FOURIER = 0, LEGENDRE = 1, BSPLINE = 2 };
+
+void check_code(int code, int count, const char* what) {
+  if (code < 0 || code >= count)
+    throw std::invalid_argument(std::string("unknown ") + what + " code " + std::to_string(code));
+}
 
 double softplus(double z) { return std::max(z, 0.0) + std::log1p(std::exp(-std::abs(z))); }
 
@@ -56,12 +66,15 @@ class Kernel {
                                Eigen::Vector3d(placements[j].topRightCorner<3, 1>()));
       pinocchio::JointIndex id;
       const std::string name = "joint" + std::to_string(j + 1);
+      check_code(kinds[j], 3, "joint kind");
       if (kinds[j] == REVOLUTE)
         id = model_.addJoint(parents[j], pinocchio::JointModelRevoluteUnaligned(axis), placement, name);
       else if (kinds[j] == PRISMATIC)
         id = model_.addJoint(parents[j], pinocchio::JointModelPrismaticUnaligned(axis), placement, name);
-      else
+      else if (kinds[j] == CONTINUOUS)
         id = model_.addJoint(parents[j], pinocchio::JointModelRevoluteUnboundedUnaligned(axis), placement, name);
+      else
+        throw std::invalid_argument("unknown joint kind");
       model_.appendBodyToJoint(id, pinocchio::Inertia(masses[j], levers.row(j).transpose(),
                                                       Eigen::Matrix3d(rotational_inertias[j])));
     }
@@ -201,8 +214,11 @@ class Kernel {
     const Index lead = (jacobian && state_sensitivity) ? n_ : 0;
     const Index s = lead + m_ * nf;
     const Index nbounds = static_cast<Index>(pen_index.size());
-    bool torque = false;  // kinds: 0 state, 1 control, 2 torque (constraints.KINDS)
-    for (int kind : pen_kind) torque = torque || kind == 2;
+    bool torque = false;
+    for (int kind : pen_kind) {
+      check_code(kind, 3, "bound kind");
+      torque = torque || kind == TORQUE;
+    }
     Vector grad_u(m_);
     Matrix X(steps + 1, n_);
     X.setConstant(std::numeric_limits<double>::quiet_NaN());
@@ -257,16 +273,16 @@ class Kernel {
             grad_u.setZero();
             for (Index p = 0; p < nbounds; ++p) {
               const Index idx = pen_index[p];
-              const double z = pen_kind[p] == 0 ? xs[idx] : pen_kind[p] == 1 ? u[idx] : tau_[idx];
+              const double z = pen_kind[p] == STATE ? xs[idx] : pen_kind[p] == CONTROL ? u[idx] : tau_[idx];
               const double up = beta * (z - upper[p]), lo = beta * (lower[p] - z);
               value += (softplus(up) + softplus(lo)) / beta;
               if (!jacobian) continue;
               const double dz = sigmoid(up) - sigmoid(lo);
-              if (pen_kind[p] == 0) {
+              if (pen_kind[p] == STATE) {
                 grad[idx] += dz;
-              } else if (pen_kind[p] == 1) {
+              } else if (pen_kind[p] == CONTROL) {
                 grad_u[idx] += dz;
-              } else {
+              } else {  // TORQUE: the codes were checked before the loop
                 grad.noalias() += dz * dtau_dx_.row(idx).transpose();
                 grad_u.noalias() += dz * dtau_du_.row(idx).transpose();
               }
@@ -309,6 +325,7 @@ class Kernel {
                        double rtol, double atol, const Vector& samples, const Matrix& A, const Vector& Bw,
                        const Vector& Cn, const Vector& E3, const Vector& E5, const Matrix& D, bool torque,
                        long max_steps, double max_seconds) {
+    check_code(basis_kind, 3, "basis kind");
     const auto started = std::chrono::steady_clock::now();
     long taken = 0;  // step attempts, accepted or rejected, against max_steps
     const Index stages = Bw.size();      // 12
@@ -453,19 +470,20 @@ class Kernel {
   // clamped knot vector).  The size is phi's.
   static void basis_values(int kind, const Vector& params, double T, double t, Vector& phi) {
     const Index nf = phi.size();
-    if (kind == 0) {
+    if (kind == FOURIER) {
       const double omega = params[0];
       phi[0] = 1.0;
       for (Index k = 1; 2 * k < nf + 1; ++k) {
         phi[2 * k - 1] = std::sin(k * omega * t);
         phi[2 * k] = std::cos(k * omega * t);
       }
-    } else if (kind == 1) {
+    } else if (kind == LEGENDRE) {
       const double s = 2.0 * t / T - 1.0;
       phi[0] = 1.0;
       if (nf > 1) phi[1] = s;
       for (Index k = 1; k + 1 < nf; ++k) phi[k + 1] = ((2 * k + 1) * s * phi[k] - k * phi[k - 1]) / (k + 1);
-    } else {  // Cox-de Boor on the span of t (The NURBS Book, A2.2), degree 3
+    } else {  // BSPLINE (the code was checked on entry): Cox-de Boor on the span of t (The NURBS
+              // Book, A2.2), degree 3
       const Vector& U = params;
       const int p = 3;
       const Index n = U.size() - p - 1;  // functions
@@ -510,6 +528,19 @@ class Kernel {
 
 PYBIND11_MODULE(_kernel, module) {
   module.doc() = "Compiled end-point map of uaplan (see end_point_map.py for the reference kernel).";
+  py::dict joints, bounds, bases;
+  joints["revolute"] = int(REVOLUTE);
+  joints["prismatic"] = int(PRISMATIC);
+  joints["continuous"] = int(CONTINUOUS);
+  bounds["state"] = int(STATE);
+  bounds["control"] = int(CONTROL);
+  bounds["torque"] = int(TORQUE);
+  bases["fourier"] = int(FOURIER);
+  bases["legendre"] = int(LEGENDRE);
+  bases["bspline"] = int(BSPLINE);
+  module.attr("JOINT_KINDS") = joints;
+  module.attr("BOUND_KINDS") = bounds;
+  module.attr("BASIS_KINDS") = bases;
   py::class_<Kernel>(module, "Kernel")
       .def(py::init<const std::vector<int>&, const Matrix&, const std::vector<int>&, const std::vector<Matrix>&,
                     const Vector&, const Matrix&, const std::vector<Matrix>&, const Vector&, const Vector&,

@@ -22,10 +22,11 @@ import numpy as np
 
 from . import limits, validation
 from .bases import ControlBasis
-from .constraints import Penalty
+from .constraints import KINDS, Penalty
 from .control_system import ControlSystem
 from .integrators import RK4, ButcherTableau
-from .kernel import select as select_kernel
+from .errors import ProblemError
+from .kernel import bound_codes, select as select_kernel
 
 
 class Trajectory(NamedTuple):
@@ -118,6 +119,13 @@ class EndPointMap:
         self._phi_grid = basis.values(self.t)
         self._weights = [float(w) for w in integrator.b]
         self._compiled = select_kernel(system.robot, kernel)
+        codes = bound_codes([KINDS[k] for k in penalty.kind])
+        if self._compiled is not None and codes is None:  # a bound kind the kernel lacks
+            if kernel == "compiled":
+                missing = sorted({KINDS[k] for k in penalty.kind if bound_codes([KINDS[k]]) is None})
+                raise ProblemError.of("settings.kernel", kernel, f"the compiled kernel has no {', '.join(missing)} "
+                                                                 "bounds: use kernel auto or python")
+            self._compiled = None
         self.kernel = "python" if self._compiled is None else "compiled"
         if self._compiled is not None:
             # the compiled kernel's constant arguments, converted once
@@ -125,7 +133,7 @@ class EndPointMap:
             self._compiled_args = (
                 self._phi.reshape(self.steps * stages, basis.n_functions),
                 np.ascontiguousarray(integrator.a), np.asarray(integrator.b), self.h,
-                [int(k) for k in penalty.kind], [int(i) for i in penalty.index], penalty.lower, penalty.upper,
+                codes, [int(i) for i in penalty.index], penalty.lower, penalty.upper,
                 penalty.beta,
             )
 

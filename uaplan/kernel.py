@@ -3,7 +3,15 @@
 ``python`` is the reference: the loop in :mod:`uaplan.end_point_map`.  ``compiled`` is the same
 computation in C++ (``uaplan/_kernel.cpp``), built at install time when Pinocchio's headers are
 available; the tests hold the two equal to rounding level.  ``auto`` takes the compiled kernel
-when it was built.
+when it was built and supports the problem; ``compiled`` refuses a problem it does not support.
+
+The codes that cross the boundary (joint, bound and basis kinds) are defined once, in the C++
+module, which exports them by name (``JOINT_KINDS``, ``BOUND_KINDS``, ``BASIS_KINDS``); this
+module maps uaplan's names through them and checks at import that the kernel knows the names
+uaplan has (a kernel built from other sources is not used).  A kind the kernel lacks is run by
+the Python kernel (or, in the re-simulation, by scipy); the C++ side raises on an unknown code.
+Before a compiled kernel is used for a robot, its dynamics are spot-checked against the Python
+model at seeded random states.
 """
 
 from __future__ import annotations
@@ -20,7 +28,42 @@ except ImportError:  # built without the compiled kernel
     _kernel = None
 
 KERNELS = ("auto", "python", "compiled")
-_KINDS = {"revolute": 0, "prismatic": 1, "continuous": 2}
+#: The joint and bound kind names uaplan uses, which the kernel must export codes for.
+JOINT_KIND_NAMES = ("revolute", "prismatic", "continuous")
+
+
+def _codes_match() -> bool:
+    """Whether the built kernel exports a code for every joint and bound kind uaplan has."""
+    from .constraints import KINDS
+
+    try:
+        return (set(JOINT_KIND_NAMES) <= set(_kernel.JOINT_KINDS) and set(KINDS) <= set(_kernel.BOUND_KINDS)
+                and isinstance(_kernel.BASIS_KINDS, dict))
+    except AttributeError:  # a kernel built from older sources
+        return False
+
+
+if _kernel is not None and not _codes_match():
+    import warnings
+
+    warnings.warn("uaplan: the compiled kernel does not match this uaplan's sources (reinstall uaplan); "
+                  "the Python kernel runs instead", RuntimeWarning, stacklevel=2)
+    _kernel = None
+
+
+def bound_codes(kinds) -> list[int] | None:
+    """The kernel's codes of the bound kinds ``kinds`` (names), or None where one is not supported."""
+    if _kernel is None or any(kind not in _kernel.BOUND_KINDS for kind in kinds):
+        return None
+    return [int(_kernel.BOUND_KINDS[kind]) for kind in kinds]
+
+
+def basis_code(basis) -> tuple[int, list[float]] | None:
+    """(the kernel's code, parameters) of a control basis, or None where the kernel lacks it."""
+    spec = basis.compiled_spec()
+    if _kernel is None or spec is None or spec[0] not in _kernel.BASIS_KINDS:
+        return None
+    return int(_kernel.BASIS_KINDS[spec[0]]), list(spec[1])
 
 
 def compiled_available() -> bool:
@@ -44,11 +87,13 @@ def compiled_kernel(robot):
     model = robot.model
     if np.any(np.asarray(model.armature) != 0) or np.any(np.asarray(model.rotorInertia) != 0):
         return None
+    if any(j.kind not in _kernel.JOINT_KINDS for j in robot.joints):
+        return None
     joints = range(1, model.njoints)
     placements = [np.array(model.jointPlacements[j].homogeneous) for j in joints]
     inertias = [model.inertias[j] for j in joints]
     return _kernel.Kernel(
-        [_KINDS[j.kind] for j in robot.joints],
+        [int(_kernel.JOINT_KINDS[j.kind]) for j in robot.joints],
         np.array([_axis(model.joints[j]) for j in joints]),
         [int(model.parents[j]) for j in joints],
         placements,
@@ -70,6 +115,28 @@ def compiled_kernel(robot):
 _BUILT: "weakref.WeakKeyDictionary" = weakref.WeakKeyDictionary()
 
 
+#: Seeded random states and controls at which a compiled kernel's dynamics must match the Python
+#: model's before it is used, and the relative agreement asked for.
+SPOT_CHECKS = 4
+SPOT_TOLERANCE = 1e-9
+
+
+def spot_check(compiled, robot) -> bool:
+    """Whether the compiled dynamics match the Python model's at a few seeded random states."""
+    from .control_system import ControlSystem
+
+    system = ControlSystem(robot)
+    rng = np.random.default_rng(1)
+    for _ in range(SPOT_CHECKS):
+        x = rng.uniform(-1.0, 1.0, robot.state_dim)
+        u = rng.uniform(-1.0, 1.0, robot.m)
+        reference = system.dynamics(x, u)
+        if not np.all(np.abs(np.asarray(compiled.derivative(x, u)) - reference)
+                      <= SPOT_TOLERANCE * (1.0 + np.abs(reference))):
+            return False
+    return True
+
+
 def select(robot, kernel: str):
     """The compiled kernel object for ``kernel`` = auto/compiled, or None for the Python one."""
     if kernel not in KERNELS:
@@ -77,8 +144,10 @@ def select(robot, kernel: str):
     if kernel == "python":
         return None
     if robot not in _BUILT:
-        _BUILT[robot] = compiled_kernel(robot)
+        compiled = compiled_kernel(robot)
+        _BUILT[robot] = compiled if compiled is not None and spot_check(compiled, robot) else None
     compiled = _BUILT[robot]
     if compiled is None and kernel == "compiled":
-        raise UaplanError("the compiled kernel is not available (not built, or the model has armature)")
+        raise UaplanError("the compiled kernel is not available for this robot (not built, a joint kind or "
+                          "armature it lacks, or dynamics that disagree with the Python model)")
     return compiled

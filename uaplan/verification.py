@@ -18,6 +18,7 @@ import numpy as np
 from . import dop853, limits
 from .constraints import Bound
 from .errors import ProblemError
+from .kernel import basis_code
 
 #: Tolerances of the re-simulation, well below the planner's default tolerance.
 RTOL = 1e-11
@@ -138,7 +139,7 @@ def verify(problem, lam: np.ndarray, method: str = "auto") -> Verification:
         raise ProblemError.of("method", method, "the compiled re-simulation is not available for this problem")
     tau = None
     if kernel is not None:
-        kind, params = basis.compiled_spec()
+        kind, params = basis_code(basis)
         c = dop853
         with np.errstate(all="ignore"):
             x, end, tau, _, failure = kernel.resimulate(
@@ -218,6 +219,6 @@ def _compiled(problem):
     """The compiled kernel for the problem's robot, where it and the basis allow."""
     from .kernel import compiled_available, select
 
-    if problem.settings.kernel == "python" or problem.basis.compiled_spec() is None or not compiled_available():
+    if problem.settings.kernel == "python" or basis_code(problem.basis) is None or not compiled_available():
         return None
     return select(problem.robot, "auto")  # None where the model has terms the kernel lacks

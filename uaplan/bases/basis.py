@@ -47,9 +47,10 @@ class ControlBasis(abc.ABC):
         c[0] = 1.0
         return c
 
-    def compiled_spec(self) -> tuple[int, list[float]] | None:
-        """How the compiled kernel evaluates phi(t): (kind, parameters), or None where it cannot
-        (the re-simulation then runs on scipy)."""
+    def compiled_spec(self) -> tuple[str, list[float]] | None:
+        """How the compiled kernel evaluates phi(t): (its kind's name in the kernel's
+        ``BASIS_KINDS``, parameters), or None where it cannot (the re-simulation then runs on
+        scipy)."""
         return None
 
     def parameter_size(self, controls: int) -> int:

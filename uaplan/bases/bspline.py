@@ -46,8 +46,8 @@ class BSplineBasis(ControlBasis):
     def constant(self) -> np.ndarray:
         return np.ones(self.n_functions)  # B-splines sum to one
 
-    def compiled_spec(self) -> tuple[int, list[float]]:
-        return 2, list(self._vector)
+    def compiled_spec(self) -> tuple[str, list[float]]:
+        return "bspline", list(self._vector)
 
     def __repr__(self) -> str:
         return f"BSplineBasis(knots={self.knots}, horizon={self.horizon})"

@@ -51,8 +51,8 @@ class FourierBasis(ControlBasis):
         out[..., 2::2] = np.cos(angle)
         return out
 
-    def compiled_spec(self) -> tuple[int, list[float]]:
-        return 0, [self.omega]
+    def compiled_spec(self) -> tuple[str, list[float]]:
+        return "fourier", [self.omega]
 
     def __repr__(self) -> str:
         return f"FourierBasis(harmonics={self.harmonics}, horizon={self.horizon})"

@@ -41,8 +41,8 @@ class LegendreBasis(ControlBasis):
             out[..., k + 1] = ((2 * k + 1) * s * out[..., k] - k * out[..., k - 1]) / (k + 1)
         return out
 
-    def compiled_spec(self) -> tuple[int, list[float]]:
-        return 1, []
+    def compiled_spec(self) -> tuple[str, list[float]]:
+        return "legendre", []
 
     def __repr__(self) -> str:
         return f"LegendreBasis(degree={self.degree}, horizon={self.horizon})"
