@@ -15,6 +15,19 @@ EXAMPLES = os.path.join(ROOT, "examples")
 DATA = os.path.join(os.path.dirname(os.path.abspath(__file__)), "data")
 
 
+#: The paper's PR-bar task with friction on a 200-step grid, as a parsed task file: the base that
+#: task-file tests change one entry of.
+PR_TASK = {
+    "robot": {"urdf": os.path.join(URDF, "pr.urdf"), "passive": ["pendulum"], "friction": {"pendulum": 0.02}},
+    "horizon": 1.0,
+    "start": {"cart": [0, 0], "pendulum": ["-pi/2", 0]},
+    "goal": {"cart": [0, 0], "pendulum": ["pi/2", 0]},
+    "bounds": [{"joint": "cart", "quantity": "position", "lower": -0.6, "upper": 0.6}],
+    "control": {"basis": "fourier", "harmonics": 4, "initial": [1, 0, 0, 0, 0, 0, 0, 0, 0]},
+    "solver": {"gamma": 0.15, "tolerance": "1e-6", "steps": 200},
+}
+
+
 def pr_robot(friction: float = 0.0) -> Robot:
     return Robot.from_urdf(os.path.join(URDF, "pr.urdf"), ["pendulum"], friction={"pendulum": friction})
 

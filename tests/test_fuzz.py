@@ -78,31 +78,30 @@ def assert_clean_exit(code, err, before, after, started, limit=30.0):
         assert after == before, (before, after)
 
 
+def run_cli(capsys, directory, text, argv, limit=30.0):
+    """Write the task text, run ``main(argv + [task])``-style arguments (``{task}`` and ``{dir}``
+    filled in), check the exit, and return (code, files after)."""
+    task = directory / "task.yaml"
+    task.write_text(text, encoding="utf-8")
+    before = sorted(os.listdir(directory))
+    started = time.monotonic()
+    code = main([a.format(task=task, dir=directory) for a in argv])
+    after = sorted(os.listdir(directory))
+    assert_clean_exit(code, capsys.readouterr().err, before, after, started, limit)
+    return code, before, after
+
+
 @settings(max_examples=150, derandomize=True, deadline=None, suppress_health_check=list(HealthCheck))
 @given(path=st.sampled_from(PATHS), value=st.sampled_from(HOSTILE))
 def test_mutated_task_files(tmp_path_factory, capsys, path, value):
-    directory = tmp_path_factory.mktemp("fuzz")
-    task = directory / "task.yaml"
-    task.write_text(yaml.safe_dump(mutate(path, value)))
-    before = sorted(os.listdir(directory))
-    started = time.monotonic()
-    code = main(["check", str(task)])
-    err = capsys.readouterr().err
-    assert_clean_exit(code, err, before, sorted(os.listdir(directory)), started)
+    run_cli(capsys, tmp_path_factory.mktemp("fuzz"), yaml.safe_dump(mutate(path, value)), ["check", "{task}"])
 
 
 @settings(max_examples=40, derandomize=True, deadline=None, suppress_health_check=list(HealthCheck))
 @given(path=st.sampled_from(PATHS), value=st.sampled_from(HOSTILE))
 def test_mutated_task_files_through_solve(tmp_path_factory, capsys, path, value):
-    directory = tmp_path_factory.mktemp("fuzz")
-    task = directory / "task.yaml"
-    task.write_text(yaml.safe_dump(mutate(path, value)))
-    before = sorted(os.listdir(directory))
-    started = time.monotonic()
-    code = main(["solve", str(task), "-o", str(directory / "r.npz"), "--quiet"])
-    err = capsys.readouterr().err
-    after = sorted(os.listdir(directory))
-    assert_clean_exit(code, err, before, after, started, limit=60.0)
+    code, before, after = run_cli(capsys, tmp_path_factory.mktemp("fuzz"), yaml.safe_dump(mutate(path, value)),
+                                  ["solve", "{task}", "-o", "{dir}/r.npz", "--quiet"], limit=60.0)
     if code in (0, 1):
         assert after == sorted(before + ["r.npz"])
 
@@ -117,15 +116,9 @@ def test_mutated_task_files_through_solve(tmp_path_factory, capsys, path, value)
     "\ufeffrobot: {}\n", "robot: {urdf: /dev/zero, passive: [a]}\nhorizon: 1\nstart: {}\ngoal: {}\ncontrol: {}\n",
 ]), extra=st.sampled_from(["", "\n# comment\n", "\nhorizon: 1\n"]))
 def test_hostile_yaml_texts(tmp_path_factory, capsys, text, extra):
-    directory = tmp_path_factory.mktemp("fuzz")
-    task = directory / "task.yaml"
-    task.write_text(text + extra, encoding="utf-8")
-    before = sorted(os.listdir(directory))
-    started = time.monotonic()
-    code = main(["solve", str(task), "-o", str(directory / "r.npz")])
-    err = capsys.readouterr().err
+    code, _, _ = run_cli(capsys, tmp_path_factory.mktemp("fuzz"), text + extra,
+                         ["solve", "{task}", "-o", "{dir}/r.npz"])
     assert code == 2
-    assert_clean_exit(code, err, before, sorted(os.listdir(directory)), started)
 
 
 @pytest.fixture(scope="module")

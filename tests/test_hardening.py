@@ -15,22 +15,15 @@ import pytest
 import yaml
 
 import uaplan
-from conftest import EXAMPLES, URDF, rr_robot
+from conftest import EXAMPLES, PR_TASK, URDF, rr_robot
 from uaplan import limits
 from uaplan.cli import main
 from uaplan.errors import OutputError, ProblemError
 from uaplan.outputs import check_output_file, write_atomically
 
 #: A fast PR-bar task (200 steps, a handful of iterations): the base the tests change.
-BASE = {
-    "robot": {"urdf": os.path.join(URDF, "pr.urdf"), "passive": ["pendulum"], "friction": {"pendulum": 0.02}},
-    "horizon": 1.0,
-    "start": {"cart": [0, 0], "pendulum": ["-pi/2", 0]},
-    "goal": {"cart": [0, 0], "pendulum": ["pi/2", 0]},
-    "bounds": [{"joint": "cart", "quantity": "position", "lower": -0.6, "upper": 0.6}],
-    "control": {"basis": "fourier", "harmonics": 4, "initial": [1, 0, 0, 0, 0, 0, 0, 0, 0]},
-    "solver": {"gamma": 0.15, "steps": 200, "max_iterations": 3},
-}
+BASE = copy.deepcopy(PR_TASK)
+BASE["solver"].update(max_iterations=3)
 
 
 def task_file(tmp_path, change=None, name="task.yaml", text=None):

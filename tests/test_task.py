@@ -9,19 +9,11 @@ import pytest
 import yaml
 
 from uaplan import TaskError, load_task
-from conftest import EXAMPLES, URDF
+from conftest import EXAMPLES, PR_TASK, URDF
 from uaplan.cli import main
 from uaplan.task import parse_number
 
-BASE = {
-    "robot": {"urdf": os.path.join(URDF, "pr.urdf"), "passive": ["pendulum"], "friction": {"pendulum": 0.02}},
-    "horizon": 1.0,
-    "start": {"cart": [0, 0], "pendulum": ["-pi/2", 0]},
-    "goal": {"cart": [0, 0], "pendulum": ["pi/2", 0]},
-    "bounds": [{"joint": "cart", "quantity": "position", "lower": -0.6, "upper": 0.6}],
-    "control": {"basis": "fourier", "harmonics": 4, "initial": [1, 0, 0, 0, 0, 0, 0, 0, 0]},
-    "solver": {"gamma": 0.15, "tolerance": "1e-6", "steps": 200},
-}
+BASE = PR_TASK
 
 
 def write(tmp_path, data, name="task.yaml"):
