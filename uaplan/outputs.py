@@ -103,6 +103,15 @@ def check_output_directory(option: str, path: "str | os.PathLike[str]", names: S
 
 
 def _new_file_mode() -> int:
+    """0o666 less the umask, read without changing it where Linux tells it (other threads may be
+    creating files), else by setting it and putting it back."""
+    try:
+        with open("/proc/self/status", encoding="ascii") as status:
+            for line in status:
+                if line.startswith("Umask:"):
+                    return 0o666 & ~int(line.split()[1], 8)
+    except (OSError, ValueError, IndexError):
+        pass
     mask = os.umask(0)
     os.umask(mask)
     return 0o666 & ~mask
