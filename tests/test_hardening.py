@@ -415,15 +415,24 @@ def test_refinement_stops_when_a_finer_grid_does_not_help(monkeypatch):
     assert len(grids) == 2 and result.refinements == 1, grids  # one try, then no more
 
 
-def test_the_resimulation_budget_reports_unverified(monkeypatch):
+def test_the_resimulation_budgets_report_unverified_with_their_limits(monkeypatch):
+    import time
+
     problem = uaplan.load_task(os.path.join(EXAMPLES, "rr_friction.yaml")).problem
+    plan = uaplan.plan(problem)
+    methods = ("scipy", "compiled") if uaplan.kernel.compiled_available() else ("scipy",)
+    monkeypatch.setattr(limits, "RESIMULATION_STEPS", 10)  # the verified plan needs more steps than that
+    for method in methods:
+        v = uaplan.verify(problem, plan.lam, method=method)
+        assert not v.success and "needs more than 10 adaptive steps" in v.message, (method, v.message)
+    monkeypatch.setattr(limits, "RESIMULATION_STEPS", 1_000_000)
     monkeypatch.setattr(limits, "RESIMULATION_SECONDS", 0.2)
-    lam = np.full(problem.parameter_size, 1e7)
-    for method in ("scipy", "compiled") if uaplan.kernel.compiled_available() else ("scipy",):
-        started = __import__("time").monotonic()
+    lam = np.full(problem.parameter_size, 1e7)  # minutes of adaptive steps without the budget
+    for method in methods:
+        started = time.monotonic()
         v = uaplan.verify(problem, lam, method=method)
-        assert not v.success and ("takes longer than" in v.message or "not finite" in v.message), v.message
-        assert __import__("time").monotonic() - started < 5
+        assert not v.success and "takes longer than 0.2 s" in v.message, (method, v.message)
+        assert time.monotonic() - started < 5
 
 
 def test_iteration_numbers_agree_after_the_handover():

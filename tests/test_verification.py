@@ -62,7 +62,7 @@ def test_compiled_resimulation_equals_scipys(name, basis):
 @needs_kernel
 def test_a_disagreeing_compiled_model_hands_over_to_scipy(monkeypatch):
     problem, lam = planned("rr_friction.yaml")
-    monkeypatch.setattr(verification, "_spot_check", lambda *args: False)
+    monkeypatch.setattr(verification, "agrees", lambda *args: False)
     assert not verify(problem, lam).message.startswith("compiled")
 
 
@@ -81,8 +81,11 @@ def test_the_spot_check_catches_wrong_dynamics():
         def derivative(state, control):
             return problem.system.dynamics(state, control)
 
-    assert verification._spot_check(Right, problem.system, x, u)
-    assert not verification._spot_check(Wrong, problem.system, x, u)
+    from uaplan.kernel import agrees
+
+    states = x[verification.SPOT_CHECKS]
+    assert agrees(Right, problem.system, states, u)
+    assert not agrees(Wrong, problem.system, states, u)
 
 
 @needs_kernel

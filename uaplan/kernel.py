@@ -121,20 +121,25 @@ SPOT_CHECKS = 4
 SPOT_TOLERANCE = 1e-9
 
 
-def spot_check(compiled, robot) -> bool:
-    """Whether the compiled dynamics match the Python model's at a few seeded random states."""
-    from .control_system import ControlSystem
-
-    system = ControlSystem(robot)
-    rng = np.random.default_rng(1)
-    for _ in range(SPOT_CHECKS):
-        x = rng.uniform(-1.0, 1.0, robot.state_dim)
-        u = rng.uniform(-1.0, 1.0, robot.m)
+def agrees(compiled, system, states, controls) -> bool:
+    """Whether the compiled dynamics equal the Python model's (``system``, a ControlSystem) to
+    ``SPOT_TOLERANCE`` at the given states and controls."""
+    for x, u in zip(states, controls):
         reference = system.dynamics(x, u)
         if not np.all(np.abs(np.asarray(compiled.derivative(x, u)) - reference)
                       <= SPOT_TOLERANCE * (1.0 + np.abs(reference))):
             return False
     return True
+
+
+def spot_check(compiled, robot) -> bool:
+    """Whether the compiled dynamics match the Python model's at a few seeded random states."""
+    from .control_system import ControlSystem
+
+    rng = np.random.default_rng(1)
+    states = rng.uniform(-1.0, 1.0, (SPOT_CHECKS, robot.state_dim))
+    controls = rng.uniform(-1.0, 1.0, (SPOT_CHECKS, robot.m))
+    return agrees(compiled, ControlSystem(robot), states, controls)
 
 
 def select(robot, kernel: str):

@@ -18,7 +18,7 @@ import numpy as np
 from . import dop853, limits
 from .constraints import Bound
 from .errors import ProblemError
-from .kernel import basis_code
+from .kernel import agrees, basis_code, compiled_available, select
 
 #: Tolerances of the re-simulation, well below the planner's default tolerance.
 RTOL = 1e-11
@@ -95,13 +95,17 @@ class _OverBudget(Exception):
 
 #: Right-hand side evaluations of one DOP853 step (12 stages; the budget counts them on scipy's path).
 _EVALUATIONS_PER_STEP = 12
-#: The compiled re-simulation's budget codes, in words.
-BUDGET_MESSAGES = {
-    "step budget exceeded": f"the re-simulation needs more than {limits.RESIMULATION_STEPS} adaptive steps "
-                            "(the motion is too fast or too violent to verify): not verified",
-    "time budget exceeded": f"the re-simulation takes longer than {limits.RESIMULATION_SECONDS:g} s "
-                            "(the motion is too fast or too violent to verify): not verified",
-}
+
+
+def _over_budget(code: str) -> str:
+    """The compiled re-simulation's budget code in words, with the limit in force."""
+    if code == "step budget exceeded":
+        return (f"the re-simulation needs more than {limits.RESIMULATION_STEPS} adaptive steps (the motion is too "
+                "fast or too violent to verify): not verified")
+    if code == "time budget exceeded":
+        return (f"the re-simulation takes longer than {limits.RESIMULATION_SECONDS:g} s (the motion is too fast "
+                "or too violent to verify): not verified")
+    return code
 
 
 def verify(problem, lam: np.ndarray, method: str = "auto") -> Verification:
@@ -146,9 +150,10 @@ def verify(problem, lam: np.ndarray, method: str = "auto") -> Verification:
                 coefficients, kind, np.asarray(params, float), T, np.asarray(problem.start, float), RTOL, ATOL, t,
                 c.A, c.B, c.C, c.E3, c.E5, c.D, needs_torque, limits.RESIMULATION_STEPS,
                 limits.RESIMULATION_SECONDS)
-        failure = BUDGET_MESSAGES.get(failure, failure)
+        failure = None if failure is None else _over_budget(failure)
         message = failure or "compiled DOP853 (scipy's algorithm) reached the horizon"
-        if failure is None and not _spot_check(kernel, system, x, basis.values(t[SPOT_CHECKS]) @ coefficients.T):
+        controls = basis.values(t[SPOT_CHECKS]) @ coefficients.T
+        if failure is None and not agrees(kernel, system, x[SPOT_CHECKS], controls):
             kernel = None  # the compiled model disagrees with the Python one: trust scipy on the latter
     if kernel is None:
         from scipy.integrate import solve_ivp  # here only: importing scipy.integrate costs ~0.5 s
@@ -159,9 +164,9 @@ def verify(problem, lam: np.ndarray, method: str = "auto") -> Verification:
             calls[0] += 1
             if calls[0] % 256 == 0:
                 if calls[0] > _EVALUATIONS_PER_STEP * limits.RESIMULATION_STEPS:
-                    raise _OverBudget(BUDGET_MESSAGES["step budget exceeded"])
+                    raise _OverBudget(_over_budget("step budget exceeded"))
                 if time.monotonic() - started > limits.RESIMULATION_SECONDS:
-                    raise _OverBudget(BUDGET_MESSAGES["time budget exceeded"])
+                    raise _OverBudget(_over_budget("time budget exceeded"))
             derivative = system.dynamics(state, coefficients @ basis.values(time_))
             if not np.all(np.isfinite(derivative)):
                 raise _NotFinite  # scipy's step control would shrink the step forever on NaN
@@ -200,25 +205,12 @@ def _failed(problem, t: np.ndarray, message: str) -> Verification:
 
 
 #: Samples (indices into the sample grid) at which the compiled dynamics are checked against
-#: the Python model before the compiled re-simulation is trusted.
+#: the Python model (:func:`uaplan.kernel.agrees`) before the compiled re-simulation is trusted.
 SPOT_CHECKS = np.array([0, 2001, 7001, 12001, 17001, 20000])
-#: Relative agreement the spot check asks for.
-SPOT_TOLERANCE = 1e-9
-
-
-def _spot_check(kernel, system, x: np.ndarray, u: np.ndarray) -> bool:
-    for state, control in zip(x[SPOT_CHECKS], u):
-        compiled = np.asarray(kernel.derivative(state, control))
-        reference = system.dynamics(state, control)
-        if not np.all(np.abs(compiled - reference) <= SPOT_TOLERANCE * (1.0 + np.abs(reference))):
-            return False
-    return True
 
 
 def _compiled(problem):
     """The compiled kernel for the problem's robot, where it and the basis allow."""
-    from .kernel import compiled_available, select
-
     if problem.settings.kernel == "python" or basis_code(problem.basis) is None or not compiled_available():
         return None
     return select(problem.robot, "auto")  # None where the model has terms the kernel lacks
