@@ -574,3 +574,13 @@ def test_ctrl_c_inside_the_compiled_resimulation(tmp_path):
     out, err = process.communicate(timeout=30)
     assert time.monotonic() - sent < 2.0, "Ctrl-C took too long inside C++"
     assert process.returncode == 130 and "interrupted" in out, (out, err)
+
+
+def test_refinement_never_outgrows_the_grid_limits(monkeypatch):
+    """A refined grid that would pass the grid-table limit is not tried: the plan is reported
+    unverified instead of the run failing with an error after the work."""
+    problem = uaplan.load_task(os.path.join(EXAMPLES, "rr_friction.yaml")).problem.with_settings(steps=30)
+    monkeypatch.setattr(limits, "GRID_TABLE", 30 * 4 * 9)  # the 30-step RK4 grid fits, no finer one
+    result = uaplan.plan(problem)
+    assert result.status is uaplan.Status.UNVERIFIED and result.refinements == 0
+    assert result.problem.settings.steps == 30

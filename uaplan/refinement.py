@@ -9,7 +9,7 @@ from typing import Callable
 
 import numpy as np
 
-from . import limits
+from .errors import ProblemError
 from .integrators import INTEGRATORS
 from .planner import ImbalancedJacobianPlanner, Iteration
 from .problem import Problem
@@ -33,9 +33,9 @@ def solve_refining(problem: Problem, callback: Callable[[Iteration], object] | N
     steps grow by (e / (REFINE_AIM tolerance))^(1/p), at least 2 and at most 16 times; a crossed
     bound alone doubles them.  Refinement stops when it stops helping: when a refined grid did
     not lower the missed error by ``REFINE_PROGRESS`` (the re-simulation's own error floor, or a
-    bound the penalty target lets the plan touch), or when the grid would exceed
-    :data:`uaplan.limits.STEPS`.  ``on_refine`` is called with (new steps, the unverified
-    result) before each refinement.
+    bound the penalty target lets the plan touch), or when the grid would exceed the limits of
+    :mod:`uaplan.limits` (steps, grid table).  ``on_refine`` is called with (new steps, the
+    unverified result) before each refinement.
     """
     result = ImbalancedJacobianPlanner(problem, callback).solve()
     norms, steps, elapsed, done = [result.error_norms], [result.step_sizes], result.elapsed, 0
@@ -50,11 +50,13 @@ def solve_refining(problem: Problem, callback: Callable[[Iteration], object] | N
             order = INTEGRATORS[settings.integrator].order
             factor = min(16.0, max(2.0, (missed / (REFINE_AIM * settings.tolerance)) ** (1.0 / order)))
         refined = math.ceil(factor * settings.steps)
-        if refined > limits.STEPS:
+        try:  # a grid beyond the steps or grid-table limits is not tried
+            finer = replace(problem.with_settings(steps=refined, segments=1), initial=result.lam)
+        except ProblemError:
             break
         previous = missed
         done += 1
-        problem = replace(problem.with_settings(steps=refined, segments=1), initial=result.lam)
+        problem = finer
         if on_refine is not None:
             on_refine(problem.settings.steps, result)
         offset = sum(int(np.count_nonzero(s)) for s in steps)  # reports count steps taken
