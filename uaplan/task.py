@@ -20,7 +20,7 @@ import numpy as np
 from .bases import BASES, ControlBasis, FourierBasis
 from .constraints import Bound
 from . import limits
-from .errors import MISSING, ModelError, ProblemError, TaskError, shorten, shorten_text
+from .errors import FILE, MISSING, ModelError, ProblemError, TaskError, shorten, shorten_text
 from .goals import FrameGoal
 from .integrators import INTEGRATORS
 from .kernel import KERNELS
@@ -196,7 +196,7 @@ def _yaml_loader():
 
 
 def read_yaml(path: str, what: str = "task file", limit: int = limits.TASK_FILE_BYTES) -> Any:
-    """The parsed YAML of a regular file of at most ``limit`` bytes; TaskError with key ``<file>``."""
+    """The parsed YAML of a regular file of at most ``limit`` bytes; TaskError with key ``errors.FILE``."""
     import stat
 
     import yaml
@@ -204,31 +204,31 @@ def read_yaml(path: str, what: str = "task file", limit: int = limits.TASK_FILE_
     try:
         info = os.stat(path)
     except FileNotFoundError:
-        raise TaskError("<file>", path, f"{what} does not exist") from None
+        raise TaskError(FILE, path, f"{what} does not exist") from None
     except OSError as e:
-        raise TaskError("<file>", path, f"{what} cannot be read: {e.strerror}") from None
+        raise TaskError(FILE, path, f"{what} cannot be read: {e.strerror}") from None
     if not stat.S_ISREG(info.st_mode):
         kind = "a directory" if stat.S_ISDIR(info.st_mode) else "not a regular file"
-        raise TaskError("<file>", path, f"{what} is {kind}")
+        raise TaskError(FILE, path, f"{what} is {kind}")
     if info.st_size > limit:
-        raise TaskError("<file>", path, f"{what} has {info.st_size} bytes, more than the limit of {limit}")
+        raise TaskError(FILE, path, f"{what} has {info.st_size} bytes, more than the limit of {limit}")
     try:
         with open(path, "rb") as f:
             text = f.read(limit + 1).decode("utf-8")
         data = yaml.load(text, Loader=_yaml_loader())
     except yaml.YAMLError as e:
-        raise TaskError("<file>", path, "is not valid YAML: "
+        raise TaskError(FILE, path, "is not valid YAML: "
                         + shorten_text(str(e).replace('"<unicode string>"', repr(path)))) from None
     except UnicodeDecodeError:
-        raise TaskError("<file>", path, f"{what} is not UTF-8 text") from None
+        raise TaskError(FILE, path, f"{what} is not UTF-8 text") from None
     except OSError as e:
-        raise TaskError("<file>", path, f"{what} cannot be read: {e.strerror}") from None
+        raise TaskError(FILE, path, f"{what} cannot be read: {e.strerror}") from None
     except RecursionError:
-        raise TaskError("<file>", path, "is nested too deeply") from None
+        raise TaskError(FILE, path, "is nested too deeply") from None
     except (ValueError, OverflowError, MemoryError) as e:  # e.g. an integer of more than 4300 digits
-        raise TaskError("<file>", path, f"holds a value YAML cannot read: {shorten_text(str(e))}") from None
+        raise TaskError(FILE, path, f"holds a value YAML cannot read: {shorten_text(str(e))}") from None
     if data is None:
-        raise TaskError("<file>", path, f"{what} is empty")
+        raise TaskError(FILE, path, f"{what} is empty")
     return data
 
 
@@ -243,7 +243,7 @@ def load_task(path: str | os.PathLike) -> Task:
     except TaskError as e:
         raise e.in_file(path) from e.__cause__
     except RecursionError:
-        raise TaskError("<file>", path, "is nested too deeply").in_file(path) from None
+        raise TaskError(FILE, path, "is nested too deeply").in_file(path) from None
 
 
 def task_from_mapping(data: Any, base_dir: str = ".", path: str | None = None) -> Task:
