@@ -1,10 +1,12 @@
 """Builds the optional compiled kernel ``uaplan._kernel`` (everything else is in pyproject.toml).
 
-The kernel needs only Pinocchio's headers, which the ``pin`` wheel ships, plus Eigen's
-(``cmeel-eigen``) and pybind11: all are build requirements.  If they cannot be found or the
-compiler fails, uaplan installs without the kernel and runs its Python reference kernel.
+The kernel (``uaplan/cpp/``, one file per concept) needs only Pinocchio's headers, which the
+``pin`` wheel ships, plus Eigen's (``cmeel-eigen``) and pybind11: all are build requirements.
+If they cannot be found or the compiler fails, uaplan installs without the kernel and runs its
+Python reference kernel.
 """
 
+import glob
 import os
 import sys
 import warnings
@@ -56,11 +58,23 @@ class OptionalBuildExt(build_ext):
             warnings.warn(f"uaplan: the compiled kernel could not be built ({e}); using the Python kernel")
 
 
+#: The kernel's sources, one file per concept named after its Python twin (uaplan/cpp/).
+SOURCES = sorted(glob.glob(os.path.join("uaplan", "cpp", "*.cpp")))
+HEADERS = sorted(glob.glob(os.path.join("uaplan", "cpp", "*.hpp")))
+
+try:  # compile the files side by side (one job per core; UAPLAN_BUILD_JOBS=N to choose)
+    from pybind11.setup_helpers import ParallelCompile
+
+    ParallelCompile("UAPLAN_BUILD_JOBS", default=0).install()
+except ImportError:  # without pybind11 there is no kernel to build
+    pass
+
 setup(
     ext_modules=[
         Extension(
             "uaplan._kernel",
-            ["uaplan/_kernel.cpp"],
+            SOURCES,
+            depends=HEADERS,
             define_macros=DEFINES,
             extra_compile_args=["-std=c++17", "-O3", "-DNDEBUG", "-fvisibility=hidden"],
             language="c++",

@@ -40,9 +40,9 @@ def test_jacobian_is_derivative_of_discrete_map(name, integrator, rng):
 
     def outputs(parameters):
         t = end_point_map(parameters)
-        return np.concatenate((t.final_state, [t.penalty, t.regularization]))
+        return np.concatenate((t.final_state, [t.penalty, t.costs[0]]))
 
-    J = np.vstack((traj.jacobian, traj.penalty_gradient, traj.regularization_gradient))
+    J = np.vstack((traj.jacobian, traj.penalty_gradient, traj.cost_gradients[0]))
     J_fd = finite_difference(outputs, lam, h=1e-6)
     np.testing.assert_allclose(J, J_fd, rtol=0, atol=2e-7 * max(1.0, np.abs(J).max()))
     forward = end_point_map(lam)
@@ -81,7 +81,7 @@ def test_penalty_integral_matches_quadrature_of_dense_motion(rng):
     penalty = Penalty(bounds, 100.0, robot.state_dim)
     rates = np.array([penalty.value(x) for x in traj.x])
     assert traj.penalty == pytest.approx(np.trapezoid(rates, traj.t), rel=1e-4)
-    assert traj.regularization == pytest.approx(np.trapezoid(np.sum(traj.x**2, axis=1), traj.t), rel=1e-4)
+    assert traj.costs[0] == pytest.approx(np.trapezoid(np.sum(traj.x**2, axis=1), traj.t), rel=1e-4)
 
 
 def test_non_finite_motion_is_reported_not_raised():

@@ -52,10 +52,10 @@ def test_compiled_kernel_equals_python_kernel(name, integrator, bounded, rng):
     np.testing.assert_allclose(a.x, b.x, rtol=0, atol=1e-12 * max(1.0, np.abs(b.x).max()))
     np.testing.assert_allclose(a.jacobian, b.jacobian, rtol=0, atol=1e-11 * scale)
     assert a.penalty == pytest.approx(b.penalty, rel=1e-11)
-    assert a.regularization == pytest.approx(b.regularization, rel=1e-12)
+    np.testing.assert_allclose(a.costs, b.costs, rtol=1e-12)
     np.testing.assert_allclose(a.penalty_gradient, b.penalty_gradient, rtol=0, atol=1e-11 * max(1.0, np.abs(b.penalty_gradient).max()))
-    np.testing.assert_allclose(a.regularization_gradient, b.regularization_gradient, rtol=0,
-                               atol=1e-11 * max(1.0, np.abs(b.regularization_gradient).max()))
+    np.testing.assert_allclose(a.cost_gradients, b.cost_gradients, rtol=0,
+                               atol=1e-11 * max(1.0, np.abs(b.cost_gradients).max()))
     forward = compiled(lam)
     np.testing.assert_allclose(forward.x, a.x, atol=1e-14 * max(1.0, np.abs(a.x).max()))
     assert forward.jacobian is None
@@ -73,10 +73,12 @@ def test_compiled_kernel_reports_non_finite_motion():
 def test_the_kernel_exports_its_codes_and_refuses_unknown_ones():
     from uaplan import kernel
     from uaplan.constraints import KINDS
+    from uaplan.costs import COSTS
 
     compiled = kernel._kernel
     assert set(compiled.JOINT_KINDS) == set(kernel.JOINT_KIND_NAMES)
     assert set(compiled.BOUND_KINDS) == set(KINDS)
+    assert set(compiled.COST_KINDS) == set(COSTS)
     assert set(compiled.BASIS_KINDS) == {"fourier", "legendre", "bspline"}
     robot = pr_robot(0.02)
     built = kernel.select(robot, "compiled")
@@ -84,7 +86,9 @@ def test_the_kernel_exports_its_codes_and_refuses_unknown_ones():
     args = (np.zeros((steps * stages, 1)), np.zeros((steps * stages, nf)), np.zeros((4, 4)), np.ones(4) / 4, 0.1,
             np.zeros(4))
     with pytest.raises(ValueError, match="unknown bound kind code 7"):
-        built.integrate(*args, [7], [0], np.zeros(1), np.ones(1), 100.0, False, False)
+        built.integrate(*args, [7], [0], np.zeros(1), np.ones(1), 100.0, [0], [np.zeros(0)], False, False)
+    with pytest.raises(ValueError, match="unknown cost kind code 5"):
+        built.integrate(*args, [], [], np.zeros(0), np.zeros(0), 100.0, [0, 5], [np.zeros(0)] * 2, False, False)
     with pytest.raises(ValueError, match="unknown basis kind code 9"):
         built.resimulate(np.zeros((1, 3)), 9, np.ones(1), 1.0, np.zeros(4), 1e-11, 1e-12, np.linspace(0, 1, 3),
                          np.zeros((16, 16)), np.zeros(12), np.zeros(16), np.zeros(13), np.zeros(13), np.zeros((4, 16)),
@@ -101,7 +105,7 @@ def test_a_bound_kind_the_kernel_lacks_runs_in_python_or_is_refused(monkeypatch)
     assert problem.end_point_map().kernel == "compiled"
     monkeypatch.setattr(kernel._kernel, "BOUND_KINDS", {"state": 0, "control": 1})  # a kernel without torques
     assert problem.end_point_map().kernel == "python"
-    with pytest.raises(ProblemError, match="no torque bounds") as info:
+    with pytest.raises(ProblemError, match="no TorqueBound") as info:
         problem.with_settings(kernel="compiled").end_point_map()
     assert info.value.argument == "settings.kernel"
 

@@ -185,8 +185,8 @@ def test_penalty_row_is_left_out_far_from_bounds_and_logarithmic_near_them():
         step = np.zeros(9)
         step[i] = h
         plus, minus = planner.end_point_map(lam + step), planner.end_point_map(lam - step)
-        fd = (np.log(plus.penalty + rho * plus.regularization) - np.log(minus.penalty + rho * minus.regularization)) / (2 * h)
-        assert J[4, i] == pytest.approx(fd * (near.penalty + rho * near.regularization) / near.penalty, rel=1e-5)
+        fd = (np.log(plus.penalty + rho * plus.costs[0]) - np.log(minus.penalty + rho * minus.costs[0])) / (2 * h)
+        assert J[4, i] == pytest.approx(fd * (near.penalty + rho * near.costs[0]) / near.penalty, rel=1e-5)
 
 
 def test_direction_is_finite_for_a_rank_deficient_jacobian():

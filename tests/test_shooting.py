@@ -35,9 +35,9 @@ def test_lifted_jacobian_is_the_derivative_of_the_lifted_map(kernel, rng):
 
     def outputs(v):
         e = shooting(v)
-        return np.concatenate((e.defects, e.final_state, [e.penalty, e.regularization]))
+        return np.concatenate((e.defects, e.final_state, [e.penalty, e.costs[0]]))
 
-    J = np.vstack((ev.defect_jacobian, ev.jacobian, ev.penalty_gradient, ev.regularization_gradient))
+    J = np.vstack((ev.defect_jacobian, ev.jacobian, ev.penalty_gradient, ev.cost_gradients[0]))
     np.testing.assert_allclose(J, finite_difference(outputs, z, h=1e-6), rtol=0, atol=3e-7 * max(1.0, np.abs(J).max()))
 
 

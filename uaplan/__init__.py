@@ -15,8 +15,9 @@ state bounds as an extra state driven by a smooth plus function, and the iterati
 __version__ = "0.1.0"
 
 from .bases import BSplineBasis, ControlBasis, FourierBasis, LegendreBasis
-from .constraints import Bound, Penalty, smooth_plus
+from .constraints import Bound, Constraint, ControlBound, StateBound, TorqueBound
 from .control_system import ControlSystem
+from .costs import ControlEffort, RunningCost, StateSquared, TorqueEffort
 from .end_point_map import EndPointMap, Trajectory
 from .errors import (ControllabilityError, ModelError, OutputError, ProblemError, ResultFileError, TaskError,
                      UaplanError)
@@ -25,6 +26,7 @@ from .restarts import plan
 from .problem import Problem, SolverSettings
 from .playback import export_html, play
 from .goals import FrameGoal, Goal, StateGoal
+from .penalty import Penalty, smooth_plus
 from .plots import plot_result
 from .result import PlanResult, SavedResult, Status, load_result
 from .robot import Joint, Robot
@@ -35,7 +37,10 @@ __all__ = [
     "BSplineBasis",
     "Bound",
     "BoundReport",
+    "Constraint",
     "ControlBasis",
+    "ControlBound",
+    "ControlEffort",
     "ControlSystem",
     "ControllabilityError",
     "EndPointMap",
@@ -54,12 +59,17 @@ __all__ = [
     "ProblemError",
     "ResultFileError",
     "Robot",
+    "RunningCost",
     "SavedResult",
     "SolverSettings",
+    "StateBound",
     "StateGoal",
+    "StateSquared",
     "Status",
     "Task",
     "TaskError",
+    "TorqueBound",
+    "TorqueEffort",
     "Trajectory",
     "UaplanError",
     "Verification",

@@ -118,7 +118,7 @@ class Progress:
         self.live = hasattr(self.stream, "isatty") and self.stream.isatty()
         self.restarts = restarts
         self._open = False  # a live line waits for its newline
-        self._phase = None
+        self._phase: str | None = None
         self._attempt, self._refinement = 1, 0
 
     def __call__(self, it: Iteration) -> None:
@@ -196,7 +196,8 @@ def describe(task: Task) -> str:
     lines.append(f"goal: {problem.target.describe()}")
     if problem.bounds:
         for b in problem.bounds:
-            lines.append(f"bound: {b.lower:g} <= {b.label} <= {b.upper:g}")
+            for label, lower, upper in zip(b.labels, *b.limits):
+                lines.append(f"bound: {lower:g} <= {label} <= {upper:g}")
     else:
         lines.append("bounds: none")
     s = problem.settings
@@ -213,10 +214,11 @@ def check_command(args: argparse.Namespace) -> int:
     task = load_task(args.task)
     problem = task.problem
     print(describe(task))
-    trajectory = problem.end_point_map()(problem.initial, jacobian=True)
+    trajectory = problem.end_point_map()(np.asarray(problem.initial, float), jacobian=True)
     if not trajectory.finite:
         print("controllability: the motion for lambda0 is not finite; choose a smaller control.initial")
         return EXIT_FAILURE
+    assert trajectory.jacobian is not None  # asked for
     J = problem.target.jacobian(trajectory.final_state) @ trajectory.jacobian  # the goal's rows
     rank, _ = gram_rank(J)
     print(f"Gram matrix (9) along lambda0: rank {rank} of {problem.target.dim}; singular values of J: "

@@ -1,167 +1,248 @@
-"""Bounds (6) as the extra state of (10), on states, controls and actuator torques.
+"""The constraint family: what must stay inside limits along a motion (6), one class per kind.
 
-A bound ``lower <= z <= upper`` on a quantity z contributes ``p(z - upper, beta) + p(lower - z,
-beta)`` to the rate of the extra state, with the smooth plus function
+A :class:`Constraint` is a vector quantity z(x, u, tau) with limits ``lower <= z <= upper`` for
+all t in [0, T], where x = (q_a, dq_a, q_b, dq_b) is the state, u the control (the active
+joints' accelerations) and tau the actuator torques of the feedback law (3).  A member says what
+z is and how it changes (:meth:`~Constraint.values`, :meth:`~Constraint.jacobians`); everything
+else - the penalty (10) in :mod:`uaplan.penalty`, both kernels' integration, the dense
+re-simulation's :class:`~uaplan.verification.BoundReport`, the progress margin - asks only this
+interface.  The members here are the box bounds on one component of x, u or tau
+(:class:`StateBound`, :class:`ControlBound`, :class:`TorqueBound`, all a :class:`Bound`); a new
+kind (a distance to an obstacle) is one more subclass of :class:`Constraint` plus its task-file
+entry in :mod:`uaplan.task`.
 
-    p(y, beta) = y + log(1 + exp(-beta y)) / beta = log(1 + exp(beta y)) / beta,   (10)
-
-whose derivative is the logistic function sigmoid(beta y).  z is a state component x_i, a control
-u_k (an active joint's acceleration) or an actuator torque tau_k(x, u) of the feedback law (3);
-the penalty's gradient goes through x and u, so the sensitivity of x_pen(T) collects both
-dx/dlambda and du/dlambda = P(t).  p never vanishes: inside a bound at distance d it is about
-exp(-beta d) / beta, so a motion that keeps the penalty integral below the tolerance stays some
-margin inside its bounds (about 0.05-0.1 for beta = 100).
+The compiled kernel integrates a member whose :meth:`~Constraint.compiled_spec` names a kind it
+knows (``_kernel.BOUND_KINDS``); a problem with any other member runs on the Python kernel.
 """
 
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass
-from typing import Sequence
+from abc import ABC, abstractmethod
+from typing import Any, ClassVar
 
 import numpy as np
-from scipy.special import expit
 
 from . import validation
 from .errors import ProblemError, shorten
 
-#: What a bound may act on: a state component, a control, or an actuator torque.
-KINDS = ("state", "control", "torque")
+
+class Constraint(ABC):
+    """z(x, u, tau) within [lower, upper] row by row, for all t in [0, T].
+
+    Subclasses set ``kind`` (the name in messages and, where the compiled kernel has it, its
+    code), ``needs_torque``, ``state_only`` and the attributes ``labels`` (one per row),
+    ``lower`` and ``upper`` (floats or arrays of ``size``; +-inf for no limit on that side), and
+    implement :meth:`values` and :meth:`jacobians`.
+    """
+
+    #: Name of the kind (``state``, ``control``, ``torque``, ...).
+    kind: ClassVar[str] = ""
+    #: Whether z depends on the actuator torques tau(x, u) of (3).
+    needs_torque: ClassVar[bool] = False
+    #: Whether z depends on the state alone (then the start and a goal state must be inside).
+    state_only: ClassVar[bool] = False
+
+    labels: tuple[str, ...]
+    lower: Any
+    upper: Any
+
+    @property
+    def size(self) -> int:
+        """Number of rows of z."""
+        return len(self.labels)
+
+    @property
+    def label(self) -> str:
+        """The rows' labels in one string."""
+        return ", ".join(self.labels)
+
+    @property
+    def limits(self) -> tuple[np.ndarray, np.ndarray]:
+        """(lower (size,), upper (size,)) as arrays."""
+        shape = (self.size,)
+        return (np.broadcast_to(np.asarray(self.lower, float), shape),
+                np.broadcast_to(np.asarray(self.upper, float), shape))
+
+    @abstractmethod
+    def values(self, x: np.ndarray, u: np.ndarray | None, tau: np.ndarray | None = None) -> np.ndarray:
+        """z at states x (..., 2n), controls u (..., m) and torques tau (..., m): (..., size).
+
+        ``u`` may be None for a state-only member, ``tau`` is None unless ``needs_torque``."""
+
+    @abstractmethod
+    def jacobians(self, x: np.ndarray, u: np.ndarray | None,
+                  tau: np.ndarray | None = None) -> tuple[np.ndarray, np.ndarray, np.ndarray | None]:
+        """(dz/dx (size, 2n), dz/du (size, m), dz/dtau (size, m) or None) at one state.
+
+        The penalty chains dz/dtau through tau(x, u); it is None when z does not use tau."""
+
+    def check(self, state_dim: int, control_dim: int) -> str | None:
+        """Why this member cannot be used on a problem of these dimensions, or None."""
+        return None
+
+    def compiled_spec(self) -> tuple[str, int] | None:
+        """(the compiled kernel's kind name, its index) for a member the kernel integrates, or
+        None (then the Python kernel runs the problem)."""
+        return None
+
+    def fingerprint_items(self) -> tuple:
+        """What identifies the member in :meth:`Problem.fingerprint <uaplan.problem.Problem.fingerprint>`."""
+        return (self.kind, repr(self))
+
+    def violation(self, values: np.ndarray) -> float:
+        """Largest amount by which ``values`` (..., size) leave the limits (<= 0 when held)."""
+        values = np.asarray(values, float).reshape(-1, self.size)
+        lower, upper = self.limits
+        return float(max(np.max(values - upper), np.max(lower - values)))
+
+    def margin(self, values: np.ndarray) -> float:
+        """Smallest distance of ``values`` to a limit (negative when violated)."""
+        return -self.violation(values)
 
 
-@dataclass(frozen=True)
-class Bound:
-    """``lower <= z(t) <= upper`` for all t in [0, T] (either side may be infinite).
+#: Where a box bound's quantity is: 0 the state x, 1 the control u, 2 the torques tau.
+SOURCES = {"state": 0, "control": 1, "torque": 2}
+
+
+class Bound(Constraint):
+    """``lower <= z(t) <= upper`` on one component z of x, u or tau (either side may be infinite).
+
+    ``Bound(index, lower, upper, label, kind)`` makes the member of that kind:
+    :class:`StateBound` (``kind="state"``, the default), :class:`ControlBound` or
+    :class:`TorqueBound`.
 
     Attributes:
-        index: For ``kind = "state"`` the component of x = (q_a, dq_a, q_b, dq_b); for
-            ``"control"`` and ``"torque"`` the active joint's position k among the active joints.
-        lower: Lower bound (``-inf`` for none).
-        upper: Upper bound (``+inf`` for none).
+        index: For a state bound the component of x = (q_a, dq_a, q_b, dq_b); for control and
+            torque bounds the active joint's position k among the active joints.
+        lower: Lower limit (``-inf``, or None, for none).
+        upper: Upper limit (``+inf``, or None, for none).
         label: Human-readable name, e.g. ``cart.position`` or ``shoulder.torque``.
-        kind: ``state`` (the default), ``control`` (u_k) or ``torque`` (tau_k of (3)).
     """
+
+    _KINDS: ClassVar[dict[str, type["Bound"]]] = {}
+
+    def __init_subclass__(cls, **kwargs):
+        super().__init_subclass__(**kwargs)
+        Bound._KINDS[cls.kind] = cls
+
+    def __new__(cls, index: int, lower: float | None = None, upper: float | None = None, label: str = "",
+                kind: str | None = None):
+        if cls is Bound:
+            kind = "state" if kind is None else kind
+            if not isinstance(kind, str) or kind not in Bound._KINDS:
+                reason = f"must be one of {', '.join(Bound._KINDS)}"
+                raise ProblemError(f"bound {shorten(label)}: kind {reason}, got {shorten(kind)}", "kind", kind,
+                                   reason)
+            cls = Bound._KINDS[kind]
+        return super().__new__(cls)
+
+    def __init__(self, index: int, lower: float | None = None, upper: float | None = None, label: str = "",
+                 kind: str | None = None):
+        if kind is not None and kind != self.kind:
+            raise ProblemError.of("kind", kind, f"a {type(self).__name__} has kind {self.kind!r}")
+        validation.integer("index", index, 0, 2**31 - 1)
+        if not isinstance(label, str):
+            raise ProblemError.of("label", label, "must be a string")
+        limits = {}
+        for name, value, none in (("lower", lower, -math.inf), ("upper", upper, math.inf)):
+            if value is None:  # no limit on that side
+                value = none
+            if isinstance(value, bool) or not isinstance(value, (int, float, np.integer, np.floating)):
+                raise ProblemError.of(name, value, f"bound {shorten(label)}: must be a number (or None for no limit)")
+            if math.isnan(value):
+                raise ProblemError.of(name, value, f"bound {shorten(label)}: NaN limit")
+            limits[name] = float(value)
+        lower, upper = limits["lower"], limits["upper"]
+        if lower == -math.inf and upper == math.inf:
+            raise ProblemError.of("lower", lower, f"bound {shorten(label)}: needs a lower or an upper limit")
+        if not lower < upper:
+            raise ProblemError.of("lower", lower, f"bound {shorten(label)}: lower must be < upper, got "
+                                                  f"lower={lower}, upper={upper}")
+        object.__setattr__(self, "index", int(index))
+        object.__setattr__(self, "lower", lower)
+        object.__setattr__(self, "upper", upper)
+        object.__setattr__(self, "label", label)
+        object.__setattr__(self, "labels", (label,))
 
     index: int
     lower: float
     upper: float
-    label: str = ""
-    kind: str = "state"
+    label: str = ""  # an attribute of each bound, in place of the base's joined row labels
 
-    def __post_init__(self):
-        if not isinstance(self.kind, str) or self.kind not in KINDS:
-            reason = f"must be one of {', '.join(KINDS)}"
-            raise ProblemError(f"bound {shorten(self.label)}: kind {reason}, got {shorten(self.kind)}", "kind",
-                               self.kind, reason)
-        validation.integer("index", self.index, 0, 2**31 - 1)
-        if not isinstance(self.label, str):
-            raise ProblemError.of("label", self.label, "must be a string")
-        for name, none in (("lower", -math.inf), ("upper", math.inf)):
-            value = getattr(self, name)
-            if value is None:  # no limit on that side
-                value = none
-            if isinstance(value, bool) or not isinstance(value, (int, float, np.integer, np.floating)):
-                raise ProblemError.of(name, value,
-                                      f"bound {shorten(self.label)}: must be a number (or None for no limit)")
-            if math.isnan(value):
-                raise ProblemError.of(name, value, f"bound {shorten(self.label)}: NaN limit")
-            object.__setattr__(self, name, float(value))
-        if self.lower == -math.inf and self.upper == math.inf:
-            raise ProblemError.of("lower", self.lower, f"bound {shorten(self.label)}: needs a lower or an upper limit")
-        if not self.lower < self.upper:
-            raise ProblemError.of(
-                "lower", self.lower,
-                f"bound {shorten(self.label)}: lower must be < upper, got lower={self.lower}, upper={self.upper}")
+    def __setattr__(self, name, value):
+        raise AttributeError(f"a {type(self).__name__} is immutable")
 
-    def values(self, x: np.ndarray, u: np.ndarray | None, tau: np.ndarray | None = None) -> np.ndarray:
-        """The bounded quantity along a motion: states x (K, 2n), controls u (K, m), torques tau."""
-        if self.kind == "state":
-            return np.asarray(x)[..., self.index]
-        if self.kind == "control":
-            return np.asarray(u)[..., self.index]
+    def __reduce__(self):
+        return type(self), (self.index, self.lower, self.upper, self.label)
+
+    def __eq__(self, other):
+        return (type(other) is type(self) and (self.index, self.lower, self.upper, self.label)
+                == (other.index, other.lower, other.upper, other.label))
+
+    def __hash__(self):
+        return hash((type(self), self.index, self.lower, self.upper, self.label))
+
+    def __repr__(self):
+        return (f"{type(self).__name__}(index={self.index}, lower={self.lower}, upper={self.upper}, "
+                f"label={self.label!r})")
+
+    def _source(self, x, u, tau) -> np.ndarray:
+        return np.asarray(x)
+
+    def values(self, x, u, tau=None) -> np.ndarray:
+        return self._source(x, u, tau)[..., self.index: self.index + 1]
+
+    def jacobians(self, x, u, tau=None):
+        dx, du = np.zeros((1, np.shape(x)[-1])), np.zeros((1, 0 if u is None else np.shape(u)[-1]))
+        dtau = np.zeros((1, du.shape[1])) if self.needs_torque else None
+        (dx, du, dtau)[SOURCES[self.kind]][0, self.index] = 1.0
+        return dx, du, dtau
+
+    def check(self, state_dim: int, control_dim: int) -> str | None:
+        size = state_dim if self.kind == "state" else control_dim
+        if not self.index < size:
+            what = "state index" if self.kind == "state" else f"{self.kind} bound: active joint index"
+            return f"{what} must be in [0, {size})"
+        return None
+
+    def compiled_spec(self) -> tuple[str, int]:
+        return self.kind, self.index
+
+    def fingerprint_items(self) -> tuple:
+        return (self.kind, self.label, [self.index, self.lower, self.upper])
+
+
+class StateBound(Bound):
+    """A bound on the state component x[index] (a joint's position or velocity)."""
+
+    kind = "state"
+    state_only = True
+
+
+class ControlBound(Bound):
+    """A bound on the control u[index]: the acceleration of the index-th active joint."""
+
+    kind = "control"
+
+    def _source(self, x, u, tau):
+        if u is None:
+            raise ProblemError.of("u", u, f"bound {shorten(self.label)} needs the controls")
+        return np.asarray(u)
+
+
+class TorqueBound(Bound):
+    """A bound on tau[index], the index-th active joint's torque (or force) of the law (3)."""
+
+    kind = "torque"
+    needs_torque = True
+
+    def _source(self, x, u, tau):
         if tau is None:
-            raise ValueError(f"bound {shorten(self.label)} needs the torques")
-        return np.asarray(tau)[..., self.index]
-
-    def violation(self, values: np.ndarray) -> float:
-        """Largest amount by which ``values`` leave the bound (<= 0 when held)."""
-        values = np.asarray(values, float)
-        return float(max(np.max(values - self.upper), np.max(self.lower - values)))
-
-    def margin(self, values: np.ndarray) -> float:
-        """Smallest distance of ``values`` to either limit (negative when violated)."""
-        return -self.violation(values)
+            raise ProblemError.of("tau", tau, f"bound {shorten(self.label)} needs the torques")
+        return np.asarray(tau)
 
 
-def smooth_plus(y: np.ndarray, beta: float) -> tuple[np.ndarray, np.ndarray]:
-    """p(y, beta) of Eq. (10) and its derivative dp/dy, overflow-free."""
-    by = beta * np.asarray(y, float)
-    return np.logaddexp(0.0, by) / beta, expit(by)
+#: The box bounds' kinds, for messages (``Bound(..., kind=...)`` takes one of these).
+KINDS = tuple(Bound._KINDS)
 
-
-class Penalty:
-    """The rate sum_i p(z_i - ub_i) + p(lb_i - z_i) of the extra state (10), with its gradient.
-
-    Args:
-        bounds: The bounds, on states, controls and torques.
-        beta: Sharpness beta > 0 of the smooth plus function.
-        state_dim: Dimension 2n of x.
-        control_dim: Number m of controls.
-    """
-
-    def __init__(self, bounds: Sequence[Bound], beta: float, state_dim: int, control_dim: int = 0):
-        if not beta > 0:
-            raise ValueError(f"beta must be > 0, got {beta}")
-        self.bounds = tuple(bounds)
-        self.beta = float(beta)
-        self.state_dim = state_dim
-        self.control_dim = control_dim
-        self.kind = np.array([KINDS.index(b.kind) for b in self.bounds], dtype=int)
-        self.index = np.array([b.index for b in self.bounds], dtype=int)
-        self.lower = np.array([b.lower for b in self.bounds], dtype=float)
-        self.upper = np.array([b.upper for b in self.bounds], dtype=float)
-        # (kind, rows of z, components of x / u / tau) for each kind bounded, found once
-        self._groups = [(kind, np.flatnonzero(self.kind == kind), self.index[self.kind == kind])
-                        for kind in range(len(KINDS)) if np.any(self.kind == kind)]
-        #: Whether the torques tau(x, u) of (3) are needed.
-        self.needs_torque = bool(np.any(self.kind == 2))
-        # Maps per-bound derivatives to gradients over x and u (two bounds may share a component).
-        self._to_x = np.zeros((len(self.bounds), state_dim))
-        self._to_u = np.zeros((len(self.bounds), control_dim))
-        self._to_tau = np.zeros((len(self.bounds), control_dim))
-        for row, (kind, index) in enumerate(zip(self.kind, self.index)):
-            (self._to_x, self._to_u, self._to_tau)[kind][row, index] = 1.0
-
-    def __bool__(self) -> bool:
-        return bool(self.bounds)
-
-    def _quantities(self, x, u, tau) -> np.ndarray:
-        z = np.empty(len(self.bounds))
-        for kind, rows, index in self._groups:
-            z[rows] = np.asarray((x, u, tau)[kind])[index]
-        return z
-
-    def value(self, x: np.ndarray, u: np.ndarray | None = None, tau: np.ndarray | None = None) -> float:
-        """The penalty rate at state x, control u and torque tau (the latter two where bounded)."""
-        z = self._quantities(x, u, tau)
-        beta = self.beta
-        return float(np.logaddexp(0.0, beta * (z - self.upper)).sum()
-                     + np.logaddexp(0.0, beta * (self.lower - z)).sum()) / beta
-
-    def value_and_gradient(self, x, u=None, tau=None, dtau_dx=None, dtau_du=None):
-        """The penalty rate and its gradients with respect to x and u.
-
-        Returns:
-            ``(value, d/dx (2n,), d/du (m,))``; tau's Jacobians are needed only for torque bounds.
-        """
-        z = self._quantities(x, u, tau)
-        up, dup = smooth_plus(z - self.upper, self.beta)
-        lo, dlo = smooth_plus(self.lower - z, self.beta)
-        dz = dup - dlo
-        gx = dz @ self._to_x
-        gu = dz @ self._to_u
-        if self.needs_torque:
-            dtau = dz @ self._to_tau
-            gx = gx + dtau @ dtau_dx
-            gu = gu + dtau @ dtau_du
-        return float(up.sum() + lo.sum()), gx, gu

@@ -1,32 +1,35 @@
 """The end-point map (7) of the regularized system (11) and its Jacobian (18).
 
-The extended state (x, x_pen, x_reg) follows
+The extended state (x, x_pen, J_1, ..., J_k) follows
 
     x'     = f(x) + G(x) P(t) lambda,
-    x_pen' = sum of smooth plus penalties (10) on x, u and the torques tau(x, u),
-    x_reg' = r(x) = x^T x                  (11),
+    x_pen' = sum of smooth plus penalties (10) of the constraints (:mod:`uaplan.penalty`),
+    J_c'   = L_c(x, u, tau)            the running costs (:mod:`uaplan.costs`),
 
 integrated with a fixed-step explicit Runge-Kutta scheme (RK4 by default) over ``steps`` steps.
 The Jacobian is the exact derivative of that *discrete* map: each stage
 k_i = F(z + h sum_j a_ij k_j, u(t + c_i h)) is differentiated,
 dk_i = A_i (dz + h sum_j a_ij dk_j) + B_i P(t + c_i h), so that it agrees with finite differences
 of the map to rounding level.  The two scalar states do not feed back into x, so only dx/dlambda is
-propagated; their gradients are accumulated along the way.
+propagated; their gradients are accumulated along the way.  Which cost is the regularizer
+r(x) = x^T x of (11) and which (if any) an objective is the planner's to decide: the map only
+integrates the integrands it is given, by default r(x) alone.
 """
 
 from __future__ import annotations
 
-from typing import NamedTuple
+from typing import NamedTuple, Sequence
 
 import numpy as np
 
 from . import limits, validation
 from .bases import ControlBasis
-from .constraints import KINDS, Penalty
 from .control_system import ControlSystem
+from .costs import RunningCost, StateSquared
 from .integrators import RK4, ButcherTableau
 from .errors import ProblemError
-from .kernel import bound_codes, select as select_kernel
+from .kernel import bound_codes, cost_codes, select as select_kernel
+from .penalty import Penalty
 
 
 class Trajectory(NamedTuple):
@@ -37,21 +40,21 @@ class Trajectory(NamedTuple):
         x: States on the grid (steps + 1, 2n).
         u: Controls on the grid (steps + 1, m).
         penalty: x_pen(T), the integrated bound penalty of (10).
-        regularization: x_reg(T), the integral of r(x) in (11).
+        costs: The integrals J_c(T) of the map's running costs, in their order (k,).
         jacobian: dx(T)/dlambda (2n, s), or None when not asked for; with the state
             sensitivity d(x(T))/d(x0, lambda) (2n, 2n + s).
         penalty_gradient: dx_pen(T)/dlambda (s,) (or d/d(x0, lambda)), or None.
-        regularization_gradient: dx_reg(T)/dlambda (s,) (or d/d(x0, lambda)), or None.
+        cost_gradients: dJ_c(T)/dlambda (k, s) (or d/d(x0, lambda)), or None.
     """
 
     t: np.ndarray
     x: np.ndarray
     u: np.ndarray
     penalty: float
-    regularization: float
+    costs: np.ndarray
     jacobian: np.ndarray | None = None
     penalty_gradient: np.ndarray | None = None
-    regularization_gradient: np.ndarray | None = None
+    cost_gradients: np.ndarray | None = None
 
     @property
     def final_state(self) -> np.ndarray:
@@ -66,7 +69,7 @@ class Trajectory(NamedTuple):
 
 
 class EndPointMap:
-    """lambda -> (x(T), x_pen(T), x_reg(T)) by explicit Runge-Kutta, with its exact discrete Jacobian.
+    """lambda -> (x(T), x_pen(T), J(T)) by explicit Runge-Kutta, with its exact discrete Jacobian.
 
     Over a part [t_start, t_stop] of the horizon, and with the initial state as a further
     argument, it is one segment of a multiple-shooting map (:mod:`uaplan.shooting`).
@@ -76,12 +79,13 @@ class EndPointMap:
         basis: Control basis defining P(t).
         x0: Initial state (2n,) (a call may give another).
         steps: Number of steps on [t_start, t_stop].
-        penalty: Bound penalty of (10) (may hold no bound).
+        penalty: Bound penalty of (10) (may hold no constraint).
         integrator: The Runge-Kutta scheme (default RK4).
         kernel: ``auto`` (the compiled kernel when built), ``python`` (the reference loop below)
             or ``compiled``.
         t_start: Start of the integrated interval [s] (default 0).
         t_stop: Its end [s] (default the horizon T).
+        costs: The running costs to integrate beside x (default: r(x) = x^T x of (11)).
     """
 
     def __init__(
@@ -95,11 +99,18 @@ class EndPointMap:
         kernel: str = "auto",
         t_start: float = 0.0,
         t_stop: float | None = None,
+        costs: Sequence[RunningCost] = (StateSquared(),),
     ):
         validation.integer("steps", steps, 1, limits.STEPS)
         self.system = system
         self.basis = basis
         self.penalty = penalty
+        self.costs = tuple(costs)
+        for i, cost in enumerate(self.costs):
+            if not isinstance(cost, RunningCost):
+                raise ProblemError.of(f"costs[{i}]", cost, "must be a uaplan RunningCost (such as StateSquared())")
+        #: Whether the torques tau(x, u) are needed at the stages (by a constraint or a cost).
+        self.needs_torque = penalty.needs_torque or any(c.needs_torque for c in self.costs)
         self.integrator = integrator
         self.x0 = np.array(x0, dtype=float)
         self.x0.setflags(write=False)
@@ -119,22 +130,22 @@ class EndPointMap:
         self._phi_grid = basis.values(self.t)
         self._weights = [float(w) for w in integrator.b]
         self._compiled = select_kernel(system.robot, kernel)
-        codes = bound_codes([KINDS[k] for k in penalty.kind])
-        if self._compiled is not None and codes is None:  # a bound kind the kernel lacks
+        bound_spec, cost_spec = bound_codes(penalty.constraints), cost_codes(self.costs)
+        if self._compiled is not None and (bound_spec is None or cost_spec is None):  # a member the kernel lacks
             if kernel == "compiled":
-                missing = sorted({KINDS[k] for k in penalty.kind if bound_codes([KINDS[k]]) is None})
-                raise ProblemError.of("settings.kernel", kernel, f"the compiled kernel has no {', '.join(missing)} "
-                                                                 "bounds: use kernel auto or python")
+                missing = [type(c).__name__ for c in penalty.constraints if bound_codes([c]) is None]
+                missing += [type(c).__name__ for c in self.costs if cost_codes([c]) is None]
+                raise ProblemError.of("settings.kernel", kernel, f"the compiled kernel has no "
+                                      f"{', '.join(sorted(set(missing)))}: use kernel auto or python")
             self._compiled = None
         self.kernel = "python" if self._compiled is None else "compiled"
-        if self._compiled is not None:
+        if self._compiled is not None and bound_spec is not None and cost_spec is not None:
             # the compiled kernel's constant arguments, converted once
             stages = integrator.stages
             self._compiled_args = (
                 self._phi.reshape(self.steps * stages, basis.n_functions),
                 np.ascontiguousarray(integrator.a), np.asarray(integrator.b), self.h,
-                codes, [int(i) for i in penalty.index], penalty.lower, penalty.upper,
-                penalty.beta,
+                *bound_spec, penalty.lower, penalty.upper, penalty.beta, *cost_spec,
             )
 
     def controls(self, lam: np.ndarray) -> np.ndarray:
@@ -169,17 +180,17 @@ class EndPointMap:
 
     def _integrate_compiled(self, lam: np.ndarray, jacobian: bool, x0: np.ndarray, lead: int) -> Trajectory:
         U = self.controls(lam).reshape(self.steps * self.integrator.stages, self.m)
-        phi, a, b, h, *penalty = self._compiled_args
-        X, S, pen, reg, dpen, dreg = self._compiled.integrate(U, phi, a, b, h, x0, *penalty, jacobian, lead > 0)
+        phi, a, b, h, *members = self._compiled_args
+        X, S, pen, costs, dpen, dcosts = self._compiled.integrate(U, phi, a, b, h, x0, *members, jacobian, lead > 0)
         u = self._phi_grid @ self._coefficients(lam).T
-        return Trajectory(self.t, X, u, float(pen), float(reg), S, dpen, dreg)
+        return Trajectory(self.t, X, u, float(pen), costs, S, dpen, dcosts)
 
     # ----------------------------------------------------------------------------------------
     def _integrate(self, lam: np.ndarray, jacobian: bool, x0: np.ndarray, lead: int) -> Trajectory:
         h, n = self.h, self.n
         s = lead + self.parameter_size  # columns: d/dx0 (lead of them), then d/dlambda
         m, nf = self.m, self.basis.n_functions
-        system, penalty = self.system, self.penalty
+        system, penalty, costs, needs_torque = self.system, self.penalty, self.costs, self.needs_torque
         # (stage, weight, [(j, h a_ij)]) with the step size folded in once
         couplings = self.integrator.couplings()
         scheme = [(i, w, [(j, h * a) for j, a in c]) for i, (w, c) in enumerate(zip(self._weights, couplings))]
@@ -187,17 +198,19 @@ class EndPointMap:
         phi = self._phi
         X = np.empty((self.steps + 1, n))
         X[0] = x = x0
-        S = np.zeros((n, s)) if jacobian else None  # dx/d(x0, lambda)
+        S = np.zeros((n, s if jacobian else 0))  # dx/d(x0, lambda)
         if jacobian and lead:
             S[:, :lead] = np.eye(n)
-        pen = reg = 0.0
+        pen = 0.0
+        value = np.zeros(len(costs))
         dpen = np.zeros(s)
-        dreg = np.zeros(s)
+        dcost = np.zeros((len(costs), s))
         with np.errstate(all="ignore"):
             for k in range(self.steps):
-                ks, dks = [], []
+                ks: list[np.ndarray] = []
+                dks: list[np.ndarray] = []
                 dx_sum = np.zeros(n)
-                dS_sum = np.zeros((n, s)) if jacobian else None
+                dS_sum = np.zeros(S.shape)
                 Uk, phik = U[k], phi[k]
                 for i, w, coupling in scheme:
                     xs, Ss = x, S
@@ -206,7 +219,7 @@ class EndPointMap:
                             xs = xs + ha * ks[j]
                             Ss = Ss + ha * dks[j]
                         torque = (None, None, None)
-                        if w and penalty.needs_torque:  # the torques' Jacobians in the same pass
+                        if w and needs_torque:  # the torques' Jacobians in the same pass
                             ki, A, B, *torque = system.dynamics_jacobians_and_torque(xs, Uk[i])
                         else:
                             ki, A, B = system.dynamics_and_jacobians(xs, Uk[i])
@@ -216,7 +229,12 @@ class EndPointMap:
                         dks.append(dki)
                         if w:
                             dS_sum += w * dki
-                            dreg += (2.0 * w) * (xs @ Ss)
+                            for c, cost in enumerate(costs):
+                                cv, gx, gu = cost.value_and_gradient(xs, Uk[i], *torque)
+                                value[c] += w * cv
+                                dcost[c] += w * (gx @ Ss)
+                                if np.any(gu):
+                                    dcost[c, lead:] += w * (gu[:, None] * phik[i][None, :]).ravel()
                             if penalty:
                                 pv, gx, gu = penalty.value_and_gradient(xs, Uk[i], *torque)
                                 pen += w * pv
@@ -227,16 +245,18 @@ class EndPointMap:
                         for j, ha in coupling:
                             xs = xs + ha * ks[j]
                         tau = None
-                        if w and penalty.needs_torque:
+                        if w and needs_torque:
                             ki, tau = system.dynamics_and_torque(xs, Uk[i])
                         else:
                             ki = system.dynamics(xs, Uk[i])
                         if w and penalty:
                             pen += w * penalty.value(xs, Uk[i], tau)
+                        if w:
+                            for c, cost in enumerate(costs):
+                                value[c] += w * cost.value(xs, Uk[i], tau)
                     ks.append(ki)
                     if w:
                         dx_sum += w * ki
-                        reg += w * (xs @ xs)
                 x = x + h * dx_sum
                 X[k + 1] = x
                 if jacobian:
@@ -246,5 +266,5 @@ class EndPointMap:
                     break
         u = self._phi_grid @ self._coefficients(lam).T
         if not jacobian:
-            return Trajectory(self.t, X, u, float(h * pen), float(h * reg))
-        return Trajectory(self.t, X, u, float(h * pen), float(h * reg), S, h * dpen, h * dreg)
+            return Trajectory(self.t, X, u, float(h * pen), h * value)
+        return Trajectory(self.t, X, u, float(h * pen), h * value, S, h * dpen, h * dcost)

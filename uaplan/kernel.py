@@ -1,15 +1,16 @@
 """Choice of the kernel that integrates the end-point map.
 
 ``python`` is the reference: the loop in :mod:`uaplan.end_point_map`.  ``compiled`` is the same
-computation in C++ (``uaplan/_kernel.cpp``), built at install time when Pinocchio's headers are
+computation in C++ (``uaplan/cpp/``, one file per concept), built at install time when Pinocchio's headers are
 available; the tests hold the two equal to rounding level.  ``auto`` takes the compiled kernel
 when it was built and supports the problem; ``compiled`` refuses a problem it does not support.
 
-The codes that cross the boundary (joint, bound and basis kinds) are defined once, in the C++
-module, which exports them by name (``JOINT_KINDS``, ``BOUND_KINDS``, ``BASIS_KINDS``); this
-module maps uaplan's names through them and checks at import that the kernel knows the names
-uaplan has (a kernel built from other sources is not used).  A kind the kernel lacks is run by
-the Python kernel (or, in the re-simulation, by scipy); the C++ side raises on an unknown code.
+The codes that cross the boundary (joint, constraint, cost and basis kinds) are defined once, in
+the C++ module, which exports them by name (``JOINT_KINDS``, ``BOUND_KINDS``, ``COST_KINDS``,
+``BASIS_KINDS``); this module maps uaplan's names through them and checks at import that the
+kernel exports them (a kernel built from older sources is not used).  A member whose kind the
+kernel lacks is run by the Python kernel (or, in the re-simulation, by scipy); the C++ side
+raises on an unknown code.
 Before a compiled kernel is used for a robot, its dynamics are spot-checked against the Python
 model at seeded random states.
 """
@@ -23,7 +24,7 @@ import numpy as np
 from .errors import UaplanError, shorten
 
 try:
-    from . import _kernel
+    from . import _kernel  # type: ignore[attr-defined]  # the compiled module has no stubs
 except ImportError:  # built without the compiled kernel
     _kernel = None
 
@@ -33,12 +34,12 @@ JOINT_KIND_NAMES = ("revolute", "prismatic", "continuous")
 
 
 def _codes_match() -> bool:
-    """Whether the built kernel exports a code for every joint and bound kind uaplan has."""
-    from .constraints import KINDS
-
+    """Whether the built kernel exports a code for every joint kind uaplan has, and the tables of
+    the bound, cost and basis kinds it integrates."""
     try:
-        return (set(JOINT_KIND_NAMES) <= set(_kernel.JOINT_KINDS) and set(KINDS) <= set(_kernel.BOUND_KINDS)
-                and isinstance(_kernel.BASIS_KINDS, dict))
+        return (set(JOINT_KIND_NAMES) <= set(_kernel.JOINT_KINDS)
+                and all(isinstance(table, dict) for table in (_kernel.BOUND_KINDS, _kernel.COST_KINDS,
+                                                              _kernel.BASIS_KINDS)))
     except AttributeError:  # a kernel built from older sources
         return False
 
@@ -51,11 +52,22 @@ if _kernel is not None and not _codes_match():
     _kernel = None
 
 
-def bound_codes(kinds) -> list[int] | None:
-    """The kernel's codes of the bound kinds ``kinds`` (names), or None where one is not supported."""
-    if _kernel is None or any(kind not in _kernel.BOUND_KINDS for kind in kinds):
+def bound_codes(constraints) -> tuple[list[int], list[int]] | None:
+    """(the kernel's kind codes, indices) of ``constraints``, or None where one is not supported."""
+    specs = [c.compiled_spec() for c in constraints]
+    if _kernel is None or any(spec is None or spec[0] not in _kernel.BOUND_KINDS for spec in specs):
         return None
-    return [int(_kernel.BOUND_KINDS[kind]) for kind in kinds]
+    return [int(_kernel.BOUND_KINDS[kind]) for kind, _ in specs], [int(index) for _, index in specs]
+
+
+def cost_codes(costs) -> tuple[list[int], list[np.ndarray]] | None:
+    """(the kernel's kind codes, weights) of running ``costs``, or None where one is not supported
+    (empty weights: all 1)."""
+    specs = [c.compiled_spec() for c in costs]
+    if _kernel is None or any(spec is None or spec[0] not in _kernel.COST_KINDS for spec in specs):
+        return None
+    return ([int(_kernel.COST_KINDS[kind]) for kind, _ in specs],
+            [np.asarray(weights if weights is not None else [], float) for _, weights in specs])
 
 
 def basis_code(basis) -> tuple[int, list[float]] | None:

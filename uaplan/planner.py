@@ -2,7 +2,8 @@
 
 Each iteration moves lambda along d = -J^# e (19): the error e is that of the *extended*
 system (10), the Jacobian J that of the *regularized* system (11).  With x_pen the penalty
-state, x_reg = integral of r(x) = x^T x, and P* = ``penalty_target * tolerance``:
+state, x_reg the integral of the problem's regularizer (:mod:`uaplan.costs`; the paper's
+r(x) = x^T x by default), and P* = ``penalty_target * tolerance``:
 
     e = ( x(T) - x_d ,  log(x_pen(T) / P*) if x_pen(T) > P* else 0 ),
     J = ( dx(T)/dlambda ;  (dx_pen(T)/dlambda + rho P* dx_reg(T)/dlambda) / x_pen(T) ).
@@ -59,7 +60,7 @@ import numpy as np
 from .controllability import check_gram_rank
 from .handover import lifted_phase
 from .end_point_map import Trajectory
-from .problem import Problem
+from .problem import REGULARIZER, Problem
 from .result import PlanResult, Status
 from .shooting import ShootingEvaluation, ShootingMap
 from .step_search import StepSearch, StepState
@@ -120,7 +121,7 @@ class ImbalancedJacobianPlanner:
         callback: Called with an :class:`Iteration` after lambda0 and every iteration.
     """
 
-    def __init__(self, problem: Problem, callback: Callable[[Iteration], None] | None = None):
+    def __init__(self, problem: Problem, callback: Callable[[Iteration], object] | None = None):
         self.problem = problem
         self.settings = problem.settings
         self.callback = callback
@@ -148,11 +149,13 @@ class ImbalancedJacobianPlanner:
     def jacobian(self, evaluation: ShootingEvaluation) -> np.ndarray:
         """Regularized-system Jacobian J of Eq. (18): the defects' rows, dk/dx dx(T)/dz for the
         goal's rows, the penalty row only near a bound."""
+        assert evaluation.jacobian is not None and evaluation.defect_jacobian is not None, "with its Jacobians"
         J = np.vstack((evaluation.defect_jacobian,
                        self.problem.target.jacobian(evaluation.final_state) @ evaluation.jacobian))
         if self._has_bounds and evaluation.penalty > ROW_ACTIVATION * self._target:
             rho = self.settings.regularization * self._target
-            row = evaluation.penalty_gradient + rho * evaluation.regularization_gradient
+            assert evaluation.penalty_gradient is not None and evaluation.cost_gradients is not None
+            row = evaluation.penalty_gradient + rho * evaluation.cost_gradients[REGULARIZER]
             J = np.vstack((J, row / evaluation.penalty))
         return J
 
@@ -224,7 +227,7 @@ class ImbalancedJacobianPlanner:
         stopped = False
         if phase is None:  # single shooting (the paper's), or from lambda0 where the lifted map failed
             evaluation, restart = self.end_point_map(lam, jacobian=True), False
-            if evaluation.finite:
+            if evaluation.finite and evaluation.jacobian is not None:
                 check_gram_rank(problem, evaluation.jacobian, evaluation.final_state)
         else:
             lam, evaluation, restart, stopped = phase
@@ -247,9 +250,7 @@ class ImbalancedJacobianPlanner:
         if self.callback is None:
             return False
         end_point_error = float(np.linalg.norm(self.problem.target.error(evaluation.final_state)))
-        trajectory = evaluation.trajectory
-        margin = min((b.margin(self._bounded_values(b, trajectory)) for b in self.problem.bounds),
-                     default=math.inf)
+        margin = self._margin(evaluation.trajectory)
         record = Iteration(iteration, norm, end_point_error, evaluation.penalty, alpha, trials, margin, phase,
                            restart, steps=self.settings.steps)
         try:
@@ -260,9 +261,15 @@ class ImbalancedJacobianPlanner:
     #: Grid points at which the progress report evaluates torques (they cost a dynamics call each).
     _TORQUE_SAMPLES = 101
 
-    def _bounded_values(self, bound, trajectory: Trajectory) -> np.ndarray:
-        if bound.kind != "torque":
-            return bound.values(trajectory.x, trajectory.u)
-        pick = np.unique(np.linspace(0, len(trajectory.t) - 1, self._TORQUE_SAMPLES).astype(int))
-        system = self.problem.system
-        return np.array([system.torque(trajectory.x[k], trajectory.u[k]) for k in pick])[:, bound.index]
+    def _margin(self, trajectory: Trajectory) -> float:
+        """The smallest distance to a constraint's limit on the grid (``inf`` without constraints);
+        where torques are needed, on ``_TORQUE_SAMPLES`` of its points."""
+        bounds = self.problem.bounds
+        x, u = trajectory.x, trajectory.u
+        margins = [b.margin(b.values(x, u)) for b in bounds if not b.needs_torque]
+        if any(b.needs_torque for b in bounds):
+            system = self.problem.system
+            pick = np.unique(np.linspace(0, len(trajectory.t) - 1, self._TORQUE_SAMPLES).astype(int))
+            tau = np.array([system.torque(x[k], u[k]) for k in pick])
+            margins += [b.margin(b.values(x[pick], u[pick], tau)) for b in bounds if b.needs_torque]
+        return min(margins, default=math.inf)

@@ -11,6 +11,7 @@ from typing import Sequence
 
 import numpy as np
 
+from .constraints import ControlBound, StateBound, TorqueBound
 from .errors import ResultFileError
 from .outputs import check_output_directory, check_output_file, write_atomically
 from .problem import Problem
@@ -48,18 +49,22 @@ def _save(fig, out_dir: str, name: str) -> str:
 
 
 def plot_bounds(problem: Problem, result, out_dir: str) -> str | None:
-    """Each bounded quantity (state, control or torque) against time with its limits dotted
-    (figs. 3 and 7)."""
+    """Each constrained quantity (a state, control or torque, a row of any constraint) against
+    time with its limits dotted (figs. 3 and 7)."""
     if not problem.bounds:
         return None
     plt = _pyplot()
-    fig, axes = plt.subplots(len(problem.bounds), 1, figsize=(7, 2.6 * len(problem.bounds)), squeeze=False)
-    for ax, bound in zip(axes[:, 0], problem.bounds):
-        ax.plot(result.t, bound.values(result.x, result.u, result.tau), color="C0", label=bound.label)
-        for limit in (bound.lower, bound.upper):
+    tau = result.tau if any(b.needs_torque for b in problem.bounds) else None
+    rows = [(values, label, lower, upper) for bound in problem.bounds
+            for values, label, lower, upper in zip(np.asarray(bound.values(result.x, result.u, tau)).T,
+                                                   bound.labels, *bound.limits)]
+    fig, axes = plt.subplots(len(rows), 1, figsize=(7, 2.6 * len(rows)), squeeze=False)
+    for ax, (values, label, lower, upper) in zip(axes[:, 0], rows):
+        ax.plot(result.t, values, color="C0", label=label)
+        for limit in (lower, upper):
             if np.isfinite(limit):
                 ax.axhline(limit, color="k", linestyle=":", linewidth=1.2)
-        ax.set_ylabel(bound.label)
+        ax.set_ylabel(label)
         ax.grid(alpha=0.3)
     axes[-1, 0].set_xlabel("t [s]")
     axes[0, 0].set_title("bounded quantities (limits dotted)")
@@ -79,11 +84,11 @@ def plot_states(problem: Problem, result, out_dir: str) -> str:
     for i, label in enumerate(labels):
         ax = axes.flat[i]
         ax.plot(result.t, result.x[:, i], color="C0")
-        ax.plot(result.t[[0]], [problem.start[i]], "o", color="C3", markersize=4)
+        ax.plot(result.t[[0]], [np.asarray(problem.start)[i]], "o", color="C3", markersize=4)
         if state_goal:
             ax.plot(result.t[[-1]], [goal[i]], "o", color="C3", markersize=4)
         for bound in problem.bounds:
-            if bound.kind == "state" and bound.index == i:
+            if isinstance(bound, StateBound) and bound.index == i:
                 for limit in (bound.lower, bound.upper):
                     if np.isfinite(limit):
                         ax.axhline(limit, color="k", linestyle=":", linewidth=1.2)
@@ -105,8 +110,10 @@ def plot_controls(problem: Problem, result, out_dir: str) -> str:
         top.plot(result.t, result.u[:, k], label=joint.name)
         bottom.plot(result.t, result.tau[:, k], label=joint.name)
     for bound in problem.bounds:
-        ax = {"control": top, "torque": bottom}.get(bound.kind)
-        for limit in (bound.lower, bound.upper) if ax is not None else ():
+        if not isinstance(bound, (ControlBound, TorqueBound)):
+            continue
+        ax = top if isinstance(bound, ControlBound) else bottom
+        for limit in (bound.lower, bound.upper):
             if np.isfinite(limit):
                 ax.axhline(limit, color=f"C{bound.index}", linestyle=":", linewidth=1.2)
     top.set_ylabel("u = active acceleration")

@@ -1,7 +1,8 @@
 """The constrained motion planning problem of Sec. 3: start, goal, horizon, basis, bounds.
 
 A :class:`Problem` is built once and inspected before solving: it owns the robot, the control
-system (5), the bounds (6) and the solver settings, and builds the end-point map of (11).
+system (5), the constraints (6) with their penalty (10), the running cost that regularizes the
+penalty row (11) and the solver settings, and builds the end-point map of (11).
 """
 
 from __future__ import annotations
@@ -13,15 +14,21 @@ import numpy as np
 import numpy.typing as npt
 
 from .bases import ControlBasis
-from .constraints import Bound, Penalty
+from .constraints import Constraint
 from .control_system import ControlSystem
+from .costs import RunningCost, StateSquared
 from .end_point_map import EndPointMap
 from . import limits, validation
 from .errors import ProblemError, shorten
 from .goals import Goal, StateGoal
 from .integrators import INTEGRATORS
 from .kernel import KERNELS, compiled_available
+from .penalty import Penalty
 from .robot import Robot
+
+#: Where the regularizer sits among :attr:`Problem.costs` (the running costs the end-point map
+#: integrates; an objective's terms will follow it).
+REGULARIZER = 0
 
 
 @dataclass(frozen=True)
@@ -34,8 +41,9 @@ class SolverSettings:
         max_iterations: Jacobian iterations before giving up.
         steps: RK4 steps on [0, T].
         beta: Sharpness of the smooth plus function p(x, beta) (10).
-        regularization: Weight rho of r(x) = x^T x (11) in the penalty row, relative to the
-            penalty target (the row's extra state is x_pen + rho P* x_reg).
+        regularization: Weight rho of the regularizer's integral x_reg (11) in the penalty row
+            (the problem's ``regularizer``, by default r(x) = x^T x), relative to the penalty
+            target (the row's extra state is x_pen + rho P* x_reg).
         max_step: Largest step factor the step control may grow to (1 = full Gauss-Newton step).
         penalty_target: The penalty row asks only for the penalty above
             ``penalty_target * tolerance`` (the smooth plus function never vanishes).
@@ -102,19 +110,23 @@ class Problem:
         goal: Desired state x_d (2n,), or a :class:`~uaplan.goals.Goal` such as a
             :class:`~uaplan.goals.FrameGoal` (a frame's position in the world).
         basis: Control basis P(t); its horizon is the time horizon T [s].
-        bounds: Bounds (6) on states, controls and torques.
+        bounds: Constraints (6): :class:`~uaplan.constraints.Bound` on states, controls and
+            torques, or any other :class:`~uaplan.constraints.Constraint`.
         initial: Initial parameters lambda0 (s,); default: the coefficients of u = 1 on every
             active joint (for the Fourier basis the paper's lambda0 = (1, 0, ..., 0) per joint).
         settings: Solver settings.
+        regularizer: The running cost whose integral keeps the penalty row of (11) alive
+            (default the paper's r(x) = x^T x, :class:`~uaplan.costs.StateSquared`).
     """
 
     robot: Robot
     start: npt.ArrayLike
-    goal: npt.ArrayLike
+    goal: npt.ArrayLike | Goal
     basis: ControlBasis
-    bounds: Sequence[Bound] = ()
+    bounds: Sequence[Constraint] = ()
     initial: npt.ArrayLike | None = None
     settings: SolverSettings = field(default_factory=SolverSettings)
+    regularizer: RunningCost = field(default_factory=StateSquared)
 
     def __post_init__(self):
         if not isinstance(self.robot, Robot):
@@ -148,29 +160,24 @@ class Problem:
         goal_state = self.target.nominal_state()
         if self.bounds is None:
             self.bounds = ()
-        if isinstance(self.bounds, Bound) or not isinstance(self.bounds, Sequence):
-            raise ProblemError.of("bounds", self.bounds, "must be a list of Bound")
+        if isinstance(self.bounds, Constraint) or not isinstance(self.bounds, Sequence):
+            raise ProblemError.of("bounds", self.bounds, "must be a list of constraints (such as Bound)")
         self.bounds = tuple(self.bounds)
         if len(self.bounds) > limits.BOUNDS:
             raise ProblemError.of("bounds", f"<{len(self.bounds)} bounds>", f"more than the limit of {limits.BOUNDS}")
         for i, b in enumerate(self.bounds):
-            if not isinstance(b, Bound):
-                raise ProblemError.of(f"bounds[{i}]", b, "must be a Bound")
-            size = n if b.kind == "state" else self.robot.m
-            if not 0 <= b.index < size:
-                what = "state index" if b.kind == "state" else f"{b.kind} bound: active joint index"
-                raise ProblemError.of(f"bounds[{i}]", b, f"{what} must be in [0, {size})")
-            if b.kind != "state":
-                continue  # u and tau depend on lambda: held or not is the planner's to find
-            for which, x in (("start", self.start), ("goal", goal_state)):
-                if x is None:
-                    continue
-                if not b.lower < x[b.index] < b.upper:
-                    raise ProblemError.of(
-                        f"bounds[{i}]",
-                        {"state": b.label or b.index, "lower": b.lower, "upper": b.upper},
-                        f"the {which} value {b.label or b.index} = {x[b.index]:g} is not strictly inside the bound",
-                    )
+            if not isinstance(b, Constraint):
+                raise ProblemError.of(f"bounds[{i}]", b, "must be a constraint (such as Bound)")
+            reason = b.check(n, self.robot.m)
+            if reason is not None:
+                raise ProblemError.of(f"bounds[{i}]", b, reason)
+            if b.state_only:  # u and tau depend on lambda: held or not is the planner's to find
+                self._check_inside(i, b, goal_state)
+        if not isinstance(self.regularizer, RunningCost):
+            raise ProblemError.of("regularizer", self.regularizer, "must be a running cost (such as StateSquared())")
+        reason = self.regularizer.check(n, self.robot.m)
+        if reason is not None:
+            raise ProblemError.of("regularizer", self.regularizer, reason)
         s = self.basis.parameter_size(self.robot.m)
         if s > limits.PARAMETERS:
             raise ProblemError.of("basis", self.basis, f"gives {s} control parameters, more than the limit of "
@@ -206,6 +213,21 @@ class Problem:
         self.system = ControlSystem(self.robot)
         self.penalty = Penalty(self.bounds, self.settings.beta, n, self.robot.m)
         self.robot.check_inertia(self.start)
+
+    def _check_inside(self, i: int, constraint: Constraint, goal_state: np.ndarray | None) -> None:
+        """A state-only constraint must hold strictly at the start and at a goal state."""
+        lower, upper = constraint.limits
+        for which, x in (("start", self.start), ("goal", goal_state)):
+            if x is None:
+                continue
+            values = np.asarray(constraint.values(np.asarray(x), None), dtype=np.float64).reshape(-1)
+            for row, (label, value) in enumerate(zip(constraint.labels, values)):
+                if not lower[row] < value < upper[row]:
+                    raise ProblemError.of(
+                        f"bounds[{i}]", {"state": label or getattr(constraint, "index", row),
+                                         "lower": float(lower[row]), "upper": float(upper[row])},
+                        f"the {which} value {label or getattr(constraint, 'index', row)} = {value:g} is not "
+                        "strictly inside the bound")
 
     @staticmethod
     def _state(name: str, value, n: int) -> np.ndarray:
@@ -248,13 +270,19 @@ class Problem:
         if self.target.nominal_state() is not None:
             add(self.target.nominal_state())
         for b in self.bounds:
-            add(b.kind, b.label, [b.index, b.lower, b.upper])
+            add(*b.fingerprint_items())
         return digest.hexdigest()
 
     @property
     def horizon(self) -> float:
         """Time horizon T [s]."""
         return self.basis.horizon
+
+    @property
+    def costs(self) -> tuple[RunningCost, ...]:
+        """The running costs the end-point map integrates: the regularizer first
+        (:data:`REGULARIZER`)."""
+        return (self.regularizer,)
 
     @property
     def parameter_size(self) -> int:
@@ -266,8 +294,8 @@ class Problem:
         """The end-point map (7) of the regularized system (11) on ``steps`` steps, over
         [t_start, t_stop] (default the horizon: a multiple-shooting segment otherwise)."""
         return EndPointMap(
-            self.system, self.basis, self.start, steps or self.settings.steps, self.penalty,
-            INTEGRATORS[self.settings.integrator], self.settings.kernel, t_start, t_stop,
+            self.system, self.basis, np.asarray(self.start), steps or self.settings.steps, self.penalty,
+            INTEGRATORS[self.settings.integrator], self.settings.kernel, t_start, t_stop, self.costs,
         )
 
     def with_settings(self, **changes) -> "Problem":

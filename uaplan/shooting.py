@@ -32,24 +32,24 @@ class ShootingEvaluation(NamedTuple):
         defects: x_i(t_i) - s_i for the interior nodes (2n (S - 1),).
         final_state: x(T) of the last segment (2n,).
         penalty: Sum of the segments' x_pen.
-        regularization: Sum of the segments' x_reg.
+        costs: Sums of the segments' running-cost integrals (k,).
         trajectory: The segments' grids joined (t, x, u on [0, T]; continuous only where the
             defects vanish).
         defect_jacobian: d defects / dz (2n (S - 1), len(z)), or None.
         jacobian: d x(T) / dz (2n, len(z)), or None.
         penalty_gradient: d penalty / dz, or None.
-        regularization_gradient: d regularization / dz, or None.
+        cost_gradients: d costs / dz (k, len(z)), or None.
     """
 
     defects: np.ndarray
     final_state: np.ndarray
     penalty: float
-    regularization: float
+    costs: np.ndarray
     trajectory: Trajectory
     defect_jacobian: np.ndarray | None = None
     jacobian: np.ndarray | None = None
     penalty_gradient: np.ndarray | None = None
-    regularization_gradient: np.ndarray | None = None
+    cost_gradients: np.ndarray | None = None
 
     @property
     def finite(self) -> bool:
@@ -98,6 +98,8 @@ class ShootingMap:
         if goal is not None:
             nodes = [start + f * (goal - start) for f in fractions]
         else:
+            if trajectory is None:
+                raise ValueError("a goal that is not a state needs lambda0's trajectory to place the nodes")
             nodes = [np.array([np.interp(t, trajectory.t, trajectory.x[:, j]) for j in range(self.n)])
                      for t in self.edges[1:-1]]
         return np.concatenate([np.asarray(lam, float)] + nodes)
@@ -111,10 +113,10 @@ class ShootingMap:
         single-shooting dx(T)/dlambda by the chain rule.
         """
         s = self.parameter_size
-        F = evaluation.jacobian
+        F, D = evaluation.jacobian, evaluation.defect_jacobian
+        assert F is not None and D is not None, "an evaluation with its Jacobians"
         if self.segments == 1:
             return F
-        D = evaluation.defect_jacobian
         ds = np.linalg.solve(D[:, s:], -D[:, :s])
         return F[:, :s] + F[:, s:] @ ds
 
@@ -131,29 +133,29 @@ class ShootingMap:
             np.concatenate([parts[0].t] + [p.t[1:] for p in parts[1:]]),
             np.concatenate([parts[0].x] + [p.x[1:] for p in parts[1:]]),
             np.concatenate([parts[0].u] + [p.u[1:] for p in parts[1:]]),
-            sum(p.penalty for p in parts), sum(p.regularization for p in parts),
+            sum(p.penalty for p in parts), sum(p.costs for p in parts),
         )
-        penalty, regularization = joined.penalty, joined.regularization
+        penalty, costs = joined.penalty, joined.costs
         if not jacobian:
-            return ShootingEvaluation(defects, parts[-1].final_state, penalty, regularization, joined)
+            return ShootingEvaluation(defects, parts[-1].final_state, penalty, costs, joined)
         rows = np.zeros((n * S, self.size))  # d x_i(t_i) / dz, segment by segment
-        dpen, dreg = np.zeros(self.size), np.zeros(self.size)
+        dpen, dcost = np.zeros(self.size), np.zeros((costs.size, self.size))
         for i, part in enumerate(parts):
             block = slice(i * n, (i + 1) * n)
             if i == 0:  # from the fixed x0: lambda only
                 rows[block, :s] = part.jacobian
                 dpen[:s] += part.penalty_gradient
-                dreg[:s] += part.regularization_gradient
+                dcost[:, :s] += part.cost_gradients
             else:  # columns d/ds_i first, then d/dlambda
                 node = slice(s + (i - 1) * n, s + i * n)
                 rows[block, node] = part.jacobian[:, :n]
                 rows[block, :s] = part.jacobian[:, n:]
                 dpen[node] += part.penalty_gradient[:n]
                 dpen[:s] += part.penalty_gradient[n:]
-                dreg[node] += part.regularization_gradient[:n]
-                dreg[:s] += part.regularization_gradient[n:]
+                dcost[:, node] += part.cost_gradients[:, :n]
+                dcost[:, :s] += part.cost_gradients[:, n:]
         defect_jacobian = rows[: n * (S - 1)].copy()
         for i in range(S - 1):  # - s_(i+1) in defect i
             defect_jacobian[i * n:(i + 1) * n, s + i * n: s + (i + 1) * n] -= np.eye(n)
-        return ShootingEvaluation(defects, parts[-1].final_state, penalty, regularization, joined,
-                                  defect_jacobian, rows[n * (S - 1):], dpen, dreg)
+        return ShootingEvaluation(defects, parts[-1].final_state, penalty, costs, joined,
+                                  defect_jacobian, rows[n * (S - 1):], dpen, dcost)

@@ -13,12 +13,12 @@ import math
 import operator
 import os
 from dataclasses import dataclass
-from typing import Any, Mapping
+from typing import Any, Callable, Mapping
 
 import numpy as np
 
 from .bases import BASES, ControlBasis, FourierBasis
-from .constraints import Bound
+from .constraints import Bound, Constraint
 from . import limits
 from .errors import FILE, MISSING, ModelError, ProblemError, TaskError, shorten, shorten_text
 from .goals import FrameGoal
@@ -37,7 +37,7 @@ CONTROL_KEYS = ("basis", *(cls.size_key for cls in BASES.values()), "initial")
 SOLVER_KEYS = tuple(SolverSettings.__dataclass_fields__)
 INTEGER_SOLVER_KEYS = ("max_iterations", "steps", "segments")
 
-_OPERATORS = {
+_OPERATORS: dict[type, Callable[..., float]] = {
     ast.Add: operator.add,
     ast.Sub: operator.sub,
     ast.Mult: operator.mul,
@@ -389,62 +389,84 @@ def _goal(robot: Robot, spec: Any) -> np.ndarray | FrameGoal:
         raise _task_error(e, "goal", "goal", spec) from e
 
 
-def _bounds(robot: Robot, spec: Any) -> tuple[list[Bound], list[int]]:
-    """The bounds, and for each the index of the task-file entry it came from (``joint: all``
-    expands one entry into a bound per joint)."""
+def _bounds(robot: Robot, spec: Any) -> tuple[list[Constraint], list[int]]:
+    """The constraints, and for each the index of the task-file entry it came from (one entry may
+    expand into several, e.g. ``joint: all``).  An entry's kind is told by its first key, one of
+    :data:`BOUND_ENTRIES`."""
     if spec is None:
         return [], []
     spec = _list(spec, "bounds", "{joint, quantity, lower, upper}")
-    bounds: list[Bound] = []
+    bounds: list[Constraint] = []
     origins: list[int] = []
     seen: dict[tuple, int] = {}
     for i, item in enumerate(spec):
         key = f"bounds[{i}]"
-        item = _mapping(item, key, BOUND_KEYS)
-        joint = _required(item, "joint", f"{key}.joint")
-        quantity = _name(_required(item, "quantity", f"{key}.quantity"), f"{key}.quantity", tuple(QUANTITIES))
-        kind = QUANTITIES[quantity]
-        if not isinstance(joint, str):
-            raise TaskError(f"{key}.joint", joint, f"must be a joint name (joints: {', '.join(robot.joint_names)}; "
-                                                   "or 'all')")
-        if joint == "all" and "all" not in robot.joint_names:
-            joints = robot.active_joints if kind != "state" else robot.joints
-        elif joint in robot.joint_names:
-            joints = (robot.joint(joint),)
-            if kind != "state" and joints[0].passive:
-                raise TaskError(f"{key}.joint", joint, f"is passive: only active joints have {_article(quantity)} "
-                                f"to bound (active: {', '.join(j.name for j in robot.active_joints)})")
-        else:
-            raise TaskError(f"{key}.joint", joint,
-                            f"joint not in the URDF (joints: {', '.join(robot.joint_names)}; or 'all')")
-        from_urdf = item.get("urdf_limit", False)
-        if not isinstance(from_urdf, bool):
-            raise TaskError(f"{key}.urdf_limit", from_urdf, "must be true or false")
-        if from_urdf and ("lower" in item or "upper" in item):
-            raise TaskError(f"{key}.urdf_limit", from_urdf,
-                            "takes the limits from the URDF: give it or lower/upper, not both")
-        if not from_urdf and item.get("lower") is None and item.get("upper") is None:
-            raise TaskError(key, dict(item), "needs 'lower', 'upper' or both (or urdf_limit: true)")
-        for j in joints:
-            if from_urdf:
-                lower, upper = _urdf_limits(robot, j, quantity, f"{key}.urdf_limit")
-            else:
-                lower = parse_number(item["lower"], f"{key}.lower") if item.get("lower") is not None else -math.inf
-                upper = parse_number(item["upper"], f"{key}.upper") if item.get("upper") is not None else math.inf
-                if not lower < upper:
-                    raise TaskError(f"{key}.lower", item.get("lower"), f"must be < upper = {item.get('upper')}")
-            label = f"{j.name}.{quantity}"
-            if (label, lower, upper) in seen:
-                raise TaskError(key, dict(item), f"repeats bounds[{seen[label, lower, upper]}] on {label}: "
+        if not isinstance(item, dict):
+            item = _mapping(item, key, BOUND_KEYS)  # raises: not a mapping
+        kinds = [entry for entry in BOUND_ENTRIES if entry in item]
+        entry = kinds[0] if kinds else "joint"  # the joint entry names what is missing
+        for c in BOUND_ENTRIES[entry](robot, item, key):
+            identity = (c.kind, c.label, *map(tuple, c.limits))
+            if identity in seen:
+                raise TaskError(key, dict(item), f"repeats bounds[{seen[identity]}] on {c.label}: "
                                                  "give each bound once")
-            seen[label, lower, upper] = i
+            seen[identity] = i
             if len(bounds) == limits.BOUNDS:
                 raise TaskError("bounds", f"<{len(spec)} entries>",
                                 f"expands to more than {limits.BOUNDS} bounds")
-            index = robot.state_index(j.name, quantity) if kind == "state" else robot.active_joints.index(j)
-            bounds.append(Bound(index, lower, upper, label, kind))
+            bounds.append(c)
             origins.append(i)
     return bounds, origins
+
+
+def _joint_bounds(robot: Robot, item: Any, key: str) -> list[Constraint]:
+    """``{joint, quantity, lower, upper}`` or ``{joint, quantity, urdf_limit: true}``: a bound
+    on a joint's position, velocity, acceleration (its control) or torque; ``joint: all`` makes
+    one per joint that has the quantity."""
+    item = _mapping(item, key, BOUND_KEYS)
+    joint = _required(item, "joint", f"{key}.joint")
+    quantity = _name(_required(item, "quantity", f"{key}.quantity"), f"{key}.quantity", tuple(QUANTITIES))
+    kind = QUANTITIES[quantity]
+    if not isinstance(joint, str):
+        raise TaskError(f"{key}.joint", joint, f"must be a joint name (joints: {', '.join(robot.joint_names)}; "
+                                               "or 'all')")
+    if joint == "all" and "all" not in robot.joint_names:
+        joints = robot.active_joints if kind != "state" else robot.joints
+    elif joint in robot.joint_names:
+        joints = (robot.joint(joint),)
+        if kind != "state" and joints[0].passive:
+            raise TaskError(f"{key}.joint", joint, f"is passive: only active joints have {_article(quantity)} "
+                            f"to bound (active: {', '.join(j.name for j in robot.active_joints)})")
+    else:
+        raise TaskError(f"{key}.joint", joint,
+                        f"joint not in the URDF (joints: {', '.join(robot.joint_names)}; or 'all')")
+    from_urdf = item.get("urdf_limit", False)
+    if not isinstance(from_urdf, bool):
+        raise TaskError(f"{key}.urdf_limit", from_urdf, "must be true or false")
+    if from_urdf and ("lower" in item or "upper" in item):
+        raise TaskError(f"{key}.urdf_limit", from_urdf,
+                        "takes the limits from the URDF: give it or lower/upper, not both")
+    if not from_urdf and item.get("lower") is None and item.get("upper") is None:
+        raise TaskError(key, dict(item), "needs 'lower', 'upper' or both (or urdf_limit: true)")
+    made: list[Constraint] = []
+    for j in joints:
+        if from_urdf:
+            lower, upper = _urdf_limits(robot, j, quantity, f"{key}.urdf_limit")
+        else:
+            lower = parse_number(item["lower"], f"{key}.lower") if item.get("lower") is not None else -math.inf
+            upper = parse_number(item["upper"], f"{key}.upper") if item.get("upper") is not None else math.inf
+            if not lower < upper:
+                raise TaskError(f"{key}.lower", item.get("lower"), f"must be < upper = {item.get('upper')}")
+        if len(made) == limits.BOUNDS:
+            raise TaskError("bounds", f"<{key}>", f"expands to more than {limits.BOUNDS} bounds")
+        index = robot.state_index(j.name, quantity) if kind == "state" else robot.active_joints.index(j)
+        made.append(Bound(index, lower, upper, f"{j.name}.{quantity}", kind))
+    return made
+
+
+#: The kinds of ``bounds`` entries, by the key that tells them apart, and their parsers
+#: (robot, entry, its key) -> constraints.  A new constraint kind adds its entry here.
+BOUND_ENTRIES: dict[str, Callable[[Robot, Any, str], list[Constraint]]] = {"joint": _joint_bounds}
 
 
 def _article(word: str) -> str:
@@ -502,7 +524,7 @@ def _settings(spec: Any) -> SolverSettings:
     if spec is None:
         return SolverSettings()
     spec = _mapping(spec, "solver", SOLVER_KEYS)
-    values = {}
+    values: dict[str, Any] = {}
     for name, value in spec.items():
         key = f"solver.{name}"
         if name in ("integrator", "kernel"):

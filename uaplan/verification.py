@@ -16,7 +16,7 @@ from typing import NamedTuple
 import numpy as np
 
 from . import dop853, limits
-from .constraints import Bound
+from .constraints import Constraint
 from .errors import ProblemError
 from .kernel import agrees, basis_code, compiled_available, select
 
@@ -60,7 +60,7 @@ class Verification(NamedTuple):
         t: Sample times (K,) [s].
         x: Re-simulated states at the samples (K, 2n).
         terminal_error: ||k(x(T)) - y_d|| of the re-simulation (||x(T) - x_d|| for a state goal).
-        bounds: One :class:`BoundReport` per bound.
+        bounds: One :class:`BoundReport` per constraint row (one per bound).
         success: Whether the integrator reached T.
         message: The integrator's message.
     """
@@ -77,12 +77,17 @@ class Verification(NamedTuple):
         return all(b.held for b in self.bounds)
 
 
-def report_bound(bound: Bound, values: np.ndarray) -> BoundReport:
-    """Worst values of ``values`` against ``bound``."""
-    low, high = float(np.min(values)), float(np.max(values))
-    violation = max(0.0, high - bound.upper, bound.lower - low)
-    margin = min(bound.upper - high, low - bound.lower)
-    return BoundReport(bound.label, bound.lower, bound.upper, low, high, violation, margin)
+def report_bound(bound: Constraint, values: np.ndarray) -> tuple[BoundReport, ...]:
+    """Worst values of ``values`` (K, size) against each row of the constraint ``bound``."""
+    values = np.asarray(values, float).reshape(-1, bound.size)
+    reports = []
+    for row, (label, lower, upper) in enumerate(zip(bound.labels, *bound.limits)):
+        lower, upper = float(lower), float(upper)
+        low, high = float(np.min(values[:, row])), float(np.max(values[:, row]))
+        violation = max(0.0, high - upper, lower - low)
+        margin = min(upper - high, low - lower)
+        reports.append(BoundReport(label, lower, upper, low, high, violation, margin))
+    return tuple(reports)
 
 
 class _NotFinite(Exception):
@@ -137,13 +142,16 @@ def verify(problem, lam: np.ndarray, method: str = "auto") -> Verification:
     t = np.linspace(0.0, T, max(SAMPLES, int(SAMPLES * T)))
     if not np.all(np.isfinite(coefficients)):
         return _failed(problem, t, "lambda is not finite")
-    needs_torque = any(b.kind == "torque" for b in problem.bounds)
+    needs_torque = any(b.needs_torque for b in problem.bounds)
     kernel = None if method == "scipy" else _compiled(problem)
     if method == "compiled" and kernel is None:
         raise ProblemError.of("method", method, "the compiled re-simulation is not available for this problem")
+    code = basis_code(basis) if kernel is not None else None
+    if code is None:
+        kernel = None  # (_compiled asks for a basis with a compiled form)
     tau = None
-    if kernel is not None:
-        kind, params = basis_code(basis)
+    if kernel is not None and code is not None:
+        kind, params = code
         c = dop853
         with np.errstate(all="ignore"):
             x, end, tau, _, failure = kernel.resimulate(
@@ -189,18 +197,19 @@ def verify(problem, lam: np.ndarray, method: str = "auto") -> Verification:
         return _failed(problem, t, message)
     x[-1] = end
     terminal_error = float(np.linalg.norm(problem.target.error(end)))
-    u = None  # the controls on the samples, only where a bound needs them
-    if any(b.kind == "control" for b in problem.bounds) or (needs_torque and tau is None):
+    u = None  # the controls on the samples, only where a constraint needs them
+    if any(not b.state_only for b in problem.bounds):
         u = basis.values(t) @ coefficients.T
-    if needs_torque and tau is None:
+    if needs_torque and tau is None and u is not None:  # (a constraint on tau is not state-only)
         tau = np.array([system.torque(xk, uk) for xk, uk in zip(x, u)])
-    bounds = tuple(report_bound(b, b.values(x, u, tau)) for b in problem.bounds)
+    bounds = tuple(report for b in problem.bounds for report in report_bound(b, b.values(x, u, tau)))
     return Verification(t, x, terminal_error, bounds, True, message)
 
 
 def _failed(problem, t: np.ndarray, message: str) -> Verification:
     """The report of a re-simulation that did not reach T: nothing reached, every bound lost."""
-    nan_bounds = tuple(BoundReport(b.label, b.lower, b.upper, np.nan, np.nan, np.inf, -np.inf) for b in problem.bounds)
+    nan_bounds = tuple(BoundReport(label, float(lower), float(upper), np.nan, np.nan, np.inf, -np.inf)
+                       for b in problem.bounds for label, lower, upper in zip(b.labels, *b.limits))
     return Verification(t, np.full((t.size, problem.robot.state_dim), np.nan), np.inf, nan_bounds, False, message)
 
 
