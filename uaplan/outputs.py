@@ -117,7 +117,7 @@ def _new_file_mode() -> int:
     return 0o666 & ~mask
 
 
-def write_atomically(path: "str | os.PathLike[str]", write: Callable[[BinaryIO], None]) -> str:
+def write_atomically(path: "str | os.PathLike[str]", write: Callable[[BinaryIO], object]) -> str:
     """Call ``write(file)`` on a temporary file beside ``path``, then rename it over ``path``.
 
     ``path`` should come from :func:`check_output_file` (a symbolic link already resolved).

@@ -11,7 +11,7 @@ import contextlib
 import io
 import os
 import time
-from typing import NamedTuple
+from typing import Any, NamedTuple
 
 import numpy as np
 import pinocchio as pin
@@ -78,7 +78,7 @@ def mesh_geometry(path: str, scale=None):
     import meshcat.geometry as g
     import trimesh
 
-    mesh = trimesh.load(path, force="mesh", process=False)
+    mesh: Any = trimesh.load(path, force="mesh", process=False)
     vertices = np.asarray(mesh.vertices, dtype=float)
     faces = np.asarray(mesh.faces, dtype=np.uint32)
     if vertices.size == 0 or faces.size == 0:

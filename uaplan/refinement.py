@@ -5,7 +5,7 @@ from __future__ import annotations
 
 import math
 from dataclasses import replace
-from typing import Callable
+from typing import Any, Callable
 
 import numpy as np
 
@@ -60,7 +60,7 @@ def solve_refining(problem: Problem, callback: Callable[[Iteration], object] | N
         if on_refine is not None:
             on_refine(problem.settings.steps, result)
         offset = sum(int(np.count_nonzero(s)) for s in steps)  # reports count steps taken
-        numbered = None if callback is None else (
+        numbered: Callable[[Iteration], object] | None = None if callback is None else (
             lambda it, k=offset, r=done: callback(it._replace(iteration=it.iteration + k, refinement=r,
                                                               restart=it.restart or it.step == 0)))
         result = ImbalancedJacobianPlanner(problem, numbered).solve()
@@ -69,7 +69,8 @@ def solve_refining(problem: Problem, callback: Callable[[Iteration], object] | N
         elapsed += result.elapsed
     if not done:
         return result
-    history = {name: np.concatenate(parts) for name, parts in (("error_norms", norms), ("step_sizes", steps))}
+    history: dict[str, Any] = {name: np.concatenate(parts)
+                               for name, parts in (("error_norms", norms), ("step_sizes", steps))}
     for array in history.values():
         array.setflags(write=False)
     return replace(result, elapsed=elapsed, refinements=done, **history)

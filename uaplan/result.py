@@ -6,7 +6,7 @@ import enum
 import os
 from dataclasses import dataclass, field
 from functools import cached_property
-from typing import TYPE_CHECKING, NamedTuple
+from typing import TYPE_CHECKING, Any, NamedTuple
 
 import numpy as np
 
@@ -146,7 +146,7 @@ class PlanResult:
             and verification.terminal_error <= problem.settings.tolerance
         ):
             status = Status.UNVERIFIED
-        arrays = dict(lam=np.array(lam), t=trajectory.t, x=trajectory.x, u=trajectory.u,
+        arrays: dict[str, Any] = dict(lam=np.array(lam), t=trajectory.t, x=trajectory.x, u=trajectory.u,
                       error_norms=np.asarray(error_norms), step_sizes=np.asarray(step_sizes))
         for a in arrays.values():
             a.setflags(write=False)
@@ -171,7 +171,7 @@ class PlanResult:
             f"status: {self.message}",
             work
             + (f", grid refined {self.refinements}x to {self.problem.settings.steps} steps"
-               if self.refinements else ""),
+               if self.refinements and self.problem is not None else ""),
             f"error norm (planner): {self.error_norms[-1]:.3e}" if self.error_norms.size else "error norm: n/a",
             f"terminal error (dense re-simulation): {v.terminal_error:.3e}",
         ]
@@ -190,8 +190,7 @@ class PlanResult:
         open binary file.  ``uaplan solve --output`` writes it atomically
         (:func:`uaplan.outputs.write_atomically`)."""
         v = self.verification
-        np.savez(
-            path,
+        fields: dict[str, Any] = dict(
             format_version=np.int64(FORMAT_VERSION),
             task_hash=np.str_(self.problem.fingerprint() if self.problem is not None else ""),
             t=self.t, x=self.x, u=self.u, tau=self.tau, **{"lambda": self.lam},
@@ -212,6 +211,7 @@ class PlanResult:
             verified_goal_error=np.asarray(self.goal_error, dtype=float),
             goal_path=np.asarray(self.goal_path, dtype=float),
         )
+        np.savez(path, **fields)
 
 
 #: Version of the result-file layout; files of another version are refused by :func:`load_result`.

@@ -9,7 +9,7 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
-from typing import Callable, NamedTuple
+from typing import Any, Callable, NamedTuple
 
 import numpy as np
 
@@ -59,7 +59,7 @@ class StepSearch:
         tolerance: The convergence tolerance on ||e||.
     """
 
-    def __init__(self, error: Callable[[object], np.ndarray], tolerance: float):
+    def __init__(self, error: Callable[[Any], np.ndarray], tolerance: float):
         self.error = error
         self.tolerance = tolerance
 
