@@ -21,6 +21,7 @@ from typing import ClassVar, Mapping, Sequence
 
 import numpy as np
 
+from . import limits
 from .errors import ProblemError, shorten
 
 
@@ -102,8 +103,9 @@ class _Weighted(RunningCost):
                 w = np.array(weights, dtype=float).ravel()
             except (TypeError, ValueError):
                 raise ProblemError.of("weights", weights, "must be numbers, one per active joint") from None
-            if w.size == 0 or not np.all(np.isfinite(w)) or not np.all(w > 0):
-                raise ProblemError.of("weights", weights, "must be positive finite numbers, one per active joint")
+            if w.size == 0 or not np.all(np.isfinite(w)) or not np.all(w > 0) or not np.all(w <= limits.WEIGHT):
+                raise ProblemError.of("weights", weights, f"must be numbers in (0, {limits.WEIGHT:g}], one per "
+                                                          "active joint")
             w.setflags(write=False)
             self.weights = w
 

@@ -43,6 +43,10 @@ SEED = 2**32 - 1
 #: Tolerance on ||e||: below the minimum the dense re-simulation (rtol 1e-11) cannot confirm a
 #: plan; above the maximum "the goal is reached" would not be true.
 TOLERANCE = (1e-10, 1e-2)
+#: The range of solver.optimality_tolerance (the objective's relative projected gradient).
+OPTIMALITY_TOLERANCE = (1e-12, 1e-1)
+#: The largest weight of an objective's term or of a joint in a weighted effort.
+WEIGHT = 1e6
 #: Sharpness beta of p(x, beta), the regularization weight rho and the step factors.
 BETA = 1e6
 REGULARIZATION = 1e6

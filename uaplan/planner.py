@@ -59,6 +59,7 @@ import numpy as np
 
 from .controllability import check_gram_rank
 from .handover import lifted_phase
+from .optimality import optimize
 from .end_point_map import Trajectory
 from .problem import REGULARIZER, Problem
 from .result import PlanResult, Status
@@ -94,6 +95,9 @@ class Iteration(NamedTuple):
         attempt: Which initial guess is being solved (1 for lambda0; ``plan(restarts=K)``).
         refinement: How many times the grid has been refined in this attempt.
         steps: Integration steps of the grid the iteration runs on.
+        cost: The objective's value (NaN without an objective).
+        optimality: The objective's relative projected gradient, in the ``optimization`` phase
+            (:mod:`uaplan.optimality`; NaN before it).
 
     The callback that receives it can end the run: returning True or raising ``StopIteration``
     stops the planner with status ``STOPPED`` (the result holds the last iterate, re-simulated).
@@ -111,6 +115,8 @@ class Iteration(NamedTuple):
     attempt: int = 1
     refinement: int = 0
     steps: int = 0
+    cost: float = math.nan
+    optimality: float = math.nan
 
 
 class ImbalancedJacobianPlanner:
@@ -133,6 +139,25 @@ class ImbalancedJacobianPlanner:
         self._target = self.settings.penalty_target * self.settings.tolerance
         self._search = StepSearch(self.error, self.settings.tolerance)
         self._steps_taken = 0  # numbers the reports: iterations are steps taken
+
+    @property
+    def penalty_goal(self) -> float:
+        """P* = penalty_target * tolerance: the penalty the bounds' row asks for at most."""
+        return self._target
+
+    def cost(self, evaluation) -> float:
+        """The objective's value at an evaluation (NaN without an objective)."""
+        objective = self.problem.objective
+        return math.nan if objective is None else objective.value(evaluation.costs[REGULARIZER + 1:])
+
+    def record(self, evaluation, alpha: float, trials: int, phase: str, history: list,
+               optimality: float = math.nan) -> bool:
+        """A step taken: into ``history`` as (||e||, alpha, cost), and to the callback; True when
+        the callback asks the run to stop."""
+        norm = float(np.linalg.norm(self.error(evaluation)))
+        history.append((norm, alpha, self.cost(evaluation)))
+        self._steps_taken += 1
+        return self._report(self._steps_taken, norm, evaluation, alpha, trials, phase, optimality=optimality)
 
     # ----------------------------------------------------------------------------------------
     def error(self, evaluation: ShootingEvaluation) -> np.ndarray:
@@ -170,7 +195,7 @@ class ImbalancedJacobianPlanner:
 
     def iterate(self, shooting, z, evaluation, history, budget, restart=False, patience=None):
         """The iteration (19) on ``shooting`` from z: (status, z, evaluation) after at most
-        ``budget`` iterations; ``history`` collects (norm, step) pairs and numbers the reports
+        ``budget`` iterations; ``history`` collects (norm, step, cost) and numbers the reports
         (z's own entry, step 0, when the history is empty or on a ``restart``).  With
         ``patience``, it stops as STALLED once that many iterations have passed without lowering
         the best error by ``PROGRESS``."""
@@ -179,7 +204,7 @@ class ImbalancedJacobianPlanner:
         norm = float(np.linalg.norm(e))
         phase = "multiple shooting" if shooting is self.shooting_map else "single shooting"
         if not history or restart:
-            history.append((norm, 0.0))
+            history.append((norm, 0.0, self.cost(evaluation)))
             if self._report(self._steps_taken, norm, evaluation, 0.0, 1, phase, restart=bool(restart)):
                 return Status.STOPPED, z, evaluation
         step = StepState(settings.gamma)
@@ -200,7 +225,7 @@ class ImbalancedJacobianPlanner:
             step.previous_norm = norm
             evaluation, e, norm = found.evaluation, found.error, found.norm
             z = z + found.alpha * d
-            history.append((norm, found.alpha))
+            history.append((norm, found.alpha, self.cost(evaluation)))
             self._steps_taken += 1
             progressed = 0 if norm < (1.0 - PROGRESS) * best else progressed + 1
             best = min(best, norm)
@@ -221,38 +246,44 @@ class ImbalancedJacobianPlanner:
         """
         settings, problem = self.settings, self.problem
         started = time.perf_counter()
-        lam = np.array(problem.initial, dtype=float)
-        history: list[tuple[float, float]] = []
-        phase = None if self.shooting_map is None else lifted_phase(self, lam, history)
-        stopped = False
-        if phase is None:  # single shooting (the paper's), or from lambda0 where the lifted map failed
-            evaluation, restart = self.end_point_map(lam, jacobian=True), False
-            if evaluation.finite and evaluation.jacobian is not None:
-                check_gram_rank(problem, evaluation.jacobian, evaluation.final_state)
-        else:
-            lam, evaluation, restart, stopped = phase
-        if stopped:
-            status = Status.STOPPED
-        elif evaluation.finite:
-            budget = settings.max_iterations - sum(1 for _, step in history if step > 0)
-            status, lam, evaluation = self.iterate(self.end_point_map, lam, evaluation, history, budget, restart)
-        else:
-            status = Status.DIVERGED
+        with np.errstate(over="ignore", invalid="ignore"):  # an overflowing motion is an infinite error, not a warning
+            lam = np.array(problem.initial, dtype=float)
+            history: list[tuple[float, float, float]] = []
+            phase = None if self.shooting_map is None else lifted_phase(self, lam, history)
+            stopped = False
+            if phase is None:  # single shooting (the paper's), or from lambda0 where the lifted map failed
+                evaluation, restart = self.end_point_map(lam, jacobian=True), False
+                if evaluation.finite and evaluation.jacobian is not None:
+                    check_gram_rank(problem, evaluation.jacobian, evaluation.final_state)
+            else:
+                lam, evaluation, restart, stopped = phase
+            if stopped:
+                status = Status.STOPPED
+            elif evaluation.finite:
+                budget = settings.max_iterations - sum(1 for _, step, _ in history if step > 0)
+                status, lam, evaluation = self.iterate(self.end_point_map, lam, evaluation, history, budget, restart)
+            else:
+                status = Status.DIVERGED
+            measure = math.nan
+            if status is Status.CONVERGED and problem.objective is not None:  # a plan: now a good one
+                if evaluation.jacobian is None:  # the last step was a forward trial
+                    evaluation = self.end_point_map(lam, jacobian=True)
+                budget = settings.max_iterations - sum(1 for _, step, _ in history if step > 0)
+                status, lam, evaluation, measure = optimize(self, lam, evaluation, history, budget)
         elapsed = time.perf_counter() - started
-        norms = np.array([n for n, _ in history])
-        steps = np.array([a for _, a in history])
+        norms, steps, costs = (np.array(column, dtype=float) for column in (list(zip(*history)) or [(), (), ()]))
         return PlanResult.build(problem, lam, evaluation.trajectory, status, norms, steps, elapsed,
-                                verify(problem, lam))
+                                verify(problem, lam), costs, measure)
 
     def _report(self, iteration: int, norm: float, evaluation: ShootingEvaluation, alpha: float, trials: int,
-                phase: str, restart: bool = False) -> bool:
+                phase: str, restart: bool = False, optimality: float = math.nan) -> bool:
         """Call the callback with the iteration's record; True when it asks the run to stop."""
         if self.callback is None:
             return False
         end_point_error = float(np.linalg.norm(self.problem.target.error(evaluation.final_state)))
         margin = self._margin(evaluation.trajectory)
         record = Iteration(iteration, norm, end_point_error, evaluation.penalty, alpha, trials, margin, phase,
-                           restart, steps=self.settings.steps)
+                           restart, steps=self.settings.steps, cost=self.cost(evaluation), optimality=optimality)
         try:
             return self.callback(record) is True
         except StopIteration:

@@ -23,6 +23,7 @@ from .errors import ProblemError, shorten
 from .goals import Goal, StateGoal
 from .integrators import INTEGRATORS
 from .kernel import KERNELS, compiled_available
+from .objective import Objective
 from .penalty import Penalty
 from .robot import Robot
 
@@ -57,6 +58,8 @@ class SolverSettings:
         refinements: How many times a plan that converged on the grid but fails the dense
             re-simulation may refine the grid and continue from its lambda (0: never; see
             :func:`uaplan.refinement.solve_refining`).
+        optimality_tolerance: With an objective, the plan is optimal once the objective's relative
+            projected gradient falls below this (:mod:`uaplan.optimality`).
     """
 
     gamma: float = 0.5
@@ -71,12 +74,14 @@ class SolverSettings:
     kernel: str = "auto"
     segments: int = 1
     refinements: int = 3
+    optimality_tolerance: float = 1e-6
 
     def __post_init__(self):
         tiny = validation.TINY  # the positive numbers: > 0
         for name, low, high in (("gamma", tiny, limits.MAX_STEP), ("tolerance", *limits.TOLERANCE),
                                 ("beta", tiny, limits.BETA), ("regularization", tiny, limits.REGULARIZATION),
-                                ("max_step", tiny, limits.MAX_STEP), ("penalty_target", tiny, 1.0 - 1e-12)):
+                                ("max_step", tiny, limits.MAX_STEP), ("penalty_target", tiny, 1.0 - 1e-12),
+                                ("optimality_tolerance", *limits.OPTIMALITY_TOLERANCE)):
             validation.number(name, getattr(self, name), low, high)
         for name, low, high in (("max_iterations", 1, limits.ITERATIONS), ("steps", 1, limits.STEPS),
                                 ("segments", 1, limits.SEGMENTS), ("refinements", 0, limits.REFINEMENTS)):
@@ -117,6 +122,9 @@ class Problem:
         settings: Solver settings.
         regularizer: The running cost whose integral keeps the penalty row of (11) alive
             (default the paper's r(x) = x^T x, :class:`~uaplan.costs.StateSquared`).
+        objective: What to minimize once the goal is reached inside the bounds: an
+            :class:`~uaplan.objective.Objective`, a running cost or a list of them (default
+            none: the first plan found, the paper's method).
     """
 
     robot: Robot
@@ -127,6 +135,7 @@ class Problem:
     initial: npt.ArrayLike | None = None
     settings: SolverSettings = field(default_factory=SolverSettings)
     regularizer: RunningCost = field(default_factory=StateSquared)
+    objective: Objective | None = None  # (a running cost or a list of them is wrapped in one)
 
     def __post_init__(self):
         if not isinstance(self.robot, Robot):
@@ -178,6 +187,12 @@ class Problem:
         reason = self.regularizer.check(n, self.robot.m)
         if reason is not None:
             raise ProblemError.of("regularizer", self.regularizer, reason)
+        if self.objective is not None and not isinstance(self.objective, Objective):
+            self.objective = Objective(self.objective)
+        if self.objective is not None:
+            reason = self.objective.check(n, self.robot.m)
+            if reason is not None:
+                raise ProblemError.of("objective", self.objective, reason)
         s = self.basis.parameter_size(self.robot.m)
         if s > limits.PARAMETERS:
             raise ProblemError.of("basis", self.basis, f"gives {s} control parameters, more than the limit of "
@@ -282,7 +297,7 @@ class Problem:
     def costs(self) -> tuple[RunningCost, ...]:
         """The running costs the end-point map integrates: the regularizer first
         (:data:`REGULARIZER`)."""
-        return (self.regularizer,)
+        return (self.regularizer,) + (() if self.objective is None else self.objective.costs)
 
     @property
     def parameter_size(self) -> int:

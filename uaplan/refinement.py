@@ -38,7 +38,7 @@ def solve_refining(problem: Problem, callback: Callable[[Iteration], object] | N
     unverified result) before each refinement.
     """
     result = ImbalancedJacobianPlanner(problem, callback).solve()
-    norms, steps, elapsed, done = [result.error_norms], [result.step_sizes], result.elapsed, 0
+    norms, steps, costs, elapsed, done = [result.error_norms], [result.step_sizes], [result.costs], result.elapsed, 0
     previous = math.inf
     while result.status is Status.UNVERIFIED and done < problem.settings.refinements:
         settings = problem.settings
@@ -66,11 +66,12 @@ def solve_refining(problem: Problem, callback: Callable[[Iteration], object] | N
         result = ImbalancedJacobianPlanner(problem, numbered).solve()
         norms.append(result.error_norms)
         steps.append(result.step_sizes)
+        costs.append(result.costs)
         elapsed += result.elapsed
     if not done:
         return result
     history: dict[str, Any] = {name: np.concatenate(parts)
-                               for name, parts in (("error_norms", norms), ("step_sizes", steps))}
+                               for name, parts in (("error_norms", norms), ("step_sizes", steps), ("costs", costs))}
     for array in history.values():
         array.setflags(write=False)
     return replace(result, elapsed=elapsed, refinements=done, **history)

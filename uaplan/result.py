@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import enum
+import math
 import os
 from dataclasses import dataclass, field
 from functools import cached_property
@@ -28,6 +29,7 @@ class Status(enum.Enum):
     DIVERGED = "diverged"
     UNVERIFIED = "unverified"
     STOPPED = "stopped"
+    SUBOPTIMAL = "suboptimal"
 
 
 #: What each status means, in words.
@@ -42,6 +44,9 @@ MESSAGES = {
     "is beyond the re-simulation's budget)",
     Status.STOPPED: "stopped: the callback ended the run (returned True or raised StopIteration); the result holds "
     "the last iterate, re-simulated",
+    Status.SUBOPTIMAL: "a plan, not an optimal one: the goal is reached and every bound holds in the dense "
+    "re-simulation, but the objective's optimality measure did not fall below solver.optimality_tolerance "
+    "(iterations exhausted, or no step lowers the objective further)",
 }
 
 
@@ -75,6 +80,10 @@ class PlanResult:
         problem: The :class:`~uaplan.problem.Problem` that was solved.
         total_iterations: Iterations of every initial guess tried (``iterations`` are this plan's).
         total_elapsed: Wall time of every initial guess tried [s] (``elapsed`` is this plan's).
+        costs: The objective's value per iteration, as ``error_norms`` (NaN without an objective).
+        cost: The objective's value at ``lam`` (NaN without an objective).
+        optimality: The relative projected gradient of the objective at ``lam``
+            (:mod:`uaplan.optimality`; NaN without an objective).
     """
 
     status: Status
@@ -96,6 +105,9 @@ class PlanResult:
     problem: "Problem | None" = field(default=None, repr=False, compare=False)
     total_iterations: int | None = None
     total_elapsed: float | None = None
+    costs: np.ndarray = field(default_factory=lambda: np.zeros(0))
+    cost: float = math.nan
+    optimality: float = math.nan
 
     # derived on the grid when first read (a model call per grid point, not part of the solve)
     @cached_property
@@ -122,6 +134,11 @@ class PlanResult:
         return self.status is Status.CONVERGED
 
     @property
+    def horizon(self) -> float:
+        """The horizon T planned [s]."""
+        return float(self.t[-1])
+
+    @property
     def all_iterations(self) -> int:
         """Iterations of every initial guess tried."""
         return self.iterations if self.total_iterations is None else int(self.total_iterations)
@@ -138,16 +155,18 @@ class PlanResult:
         return int(np.count_nonzero(self.step_sizes))
 
     @classmethod
-    def build(cls, problem, lam, trajectory: Trajectory, status, error_norms, step_sizes, elapsed, verification):
+    def build(cls, problem, lam, trajectory: Trajectory, status, error_norms, step_sizes, elapsed, verification,
+              costs=None, optimality: float = math.nan):
         """Assemble a result; a converged run that the re-simulation contradicts is UNVERIFIED."""
-        if status is Status.CONVERGED and not (
+        if status in (Status.CONVERGED, Status.SUBOPTIMAL) and not (
             verification.success
             and verification.bounds_held
             and verification.terminal_error <= problem.settings.tolerance
         ):
             status = Status.UNVERIFIED
         arrays: dict[str, Any] = dict(lam=np.array(lam), t=trajectory.t, x=trajectory.x, u=trajectory.u,
-                      error_norms=np.asarray(error_norms), step_sizes=np.asarray(step_sizes))
+                      error_norms=np.asarray(error_norms), step_sizes=np.asarray(step_sizes),
+                      costs=np.full(len(error_norms), np.nan) if costs is None else np.asarray(costs, float))
         for a in arrays.values():
             a.setflags(write=False)
         end = verification.x[-1]
@@ -156,7 +175,8 @@ class PlanResult:
         return cls(status=status, message=MESSAGES[status], penalty=float(trajectory.penalty),
                    elapsed=float(elapsed), verification=verification,
                    state_labels=tuple(problem.robot.state_labels), goal_labels=tuple(problem.target.labels),
-                   goal_error=goal_error, problem=problem, **arrays)
+                   goal_error=goal_error, problem=problem, cost=float(arrays["costs"][-1]) if len(error_norms) else
+                   math.nan, optimality=float(optimality), **arrays)
 
     def summary(self) -> str:
         """A few lines for a terminal: status, iterations, errors, bounds, time."""
@@ -175,6 +195,9 @@ class PlanResult:
             f"error norm (planner): {self.error_norms[-1]:.3e}" if self.error_norms.size else "error norm: n/a",
             f"terminal error (dense re-simulation): {v.terminal_error:.3e}",
         ]
+        if self.problem is not None and self.problem.objective is not None:
+            lines.append(f"objective {self.problem.objective.describe()}: {self.cost:.6g}, optimality "
+                         f"{self.optimality:.2e} (lambda0's motion: {self.costs[0]:.6g})")
         if not v.success:
             lines.append(f"re-simulation: {v.message}")
         for b in v.bounds:
@@ -201,6 +224,8 @@ class PlanResult:
             refinements=np.int64(self.refinements),
             steps=np.int64(self.problem.settings.steps if self.problem is not None else len(self.t) - 1),
             penalty=np.float64(self.penalty), state_labels=np.array(self.state_labels),
+            cost=np.float64(self.cost), costs=np.asarray(self.costs, dtype=float),
+            optimality=np.float64(self.optimality), horizon=np.float64(self.horizon),
             verified_terminal_error=np.float64(v.terminal_error),
             verification_message=np.str_(v.message),
             bound_labels=np.array([b.label for b in v.bounds], dtype=str),
@@ -239,6 +264,9 @@ class SavedResult(NamedTuple):
     message: str
     goal_path: np.ndarray
     task_hash: str
+    costs: np.ndarray | None = None
+    cost: float = math.nan
+    optimality: float = math.nan
 
 
 def _read_members(path: str) -> dict[str, np.ndarray]:
@@ -341,9 +369,14 @@ def _saved_result(path: str, data: dict[str, np.ndarray]) -> SavedResult:
     goal_path = key("goal_path", "float", 2) if "goal_path" in data else np.zeros((0, 3))
     if goal_path.size and goal_path.shape != (K, 3):
         raise ResultFileError(path, f"goal_path has shape {goal_path.shape}, expected ({K}, 3)")
+    norms = key("error_norms", "float", 1).astype(float)
+    costs = key("costs", "float", 1).astype(float) if "costs" in data else np.full(norms.shape, np.nan)
+    if costs.shape != norms.shape:
+        raise ResultFileError(path, f"costs has shape {costs.shape}, expected {norms.shape} (one per iteration)")
+    scalars = {name: float(key(name, "float", 0)) if name in data else math.nan for name in ("cost", "optimality")}
     return SavedResult(
         path, t.astype(float), x.astype(float), u.astype(float), tau.astype(float),
-        key("lambda", "float", 1).astype(float), key("error_norms", "float", 1).astype(float),
+        key("lambda", "float", 1).astype(float), norms,
         bool(key("success", "bool", 0)), str(key("status", "str", 0)), str(key("message", "str", 0)),
-        goal_path.astype(float), str(key("task_hash", "str", 0)),
+        goal_path.astype(float), str(key("task_hash", "str", 0)), costs, scalars["cost"], scalars["optimality"],
     )

@@ -196,7 +196,8 @@ def verify(problem, lam: np.ndarray, method: str = "auto") -> Verification:
     if failure is not None or not np.all(np.isfinite(end)):
         return _failed(problem, t, message)
     x[-1] = end
-    terminal_error = float(np.linalg.norm(problem.target.error(end)))
+    with np.errstate(over="ignore"):  # an end state near the largest floats: an infinite error
+        terminal_error = float(np.linalg.norm(problem.target.error(end)))
     u = None  # the controls on the samples, only where a constraint needs them
     if any(not b.state_only for b in problem.bounds):
         u = basis.values(t) @ coefficients.T

@@ -1,0 +1,225 @@
+"""Optimal plans: the objective descends in the null space of the end-point Jacobian.
+
+Once the iteration (19) has reached the goal inside the bounds, every lambda with e(lambda) = 0
+is a plan, and the s - r directions of the null space of J (r rows) are free.  This phase moves
+along them to lower an objective J(lambda) (:mod:`uaplan.objective`) while holding e at zero - the
+idea of Tchoń and co-workers' Lagrangian Jacobian inverse (Nonlinear Dynamics 2015,
+doi 10.1007/s11071-015-2288-6) - with second-order information, as a sequential quadratic
+program on the same exact discrete derivatives:
+
+    min_d  g^T d + d^T H d / 2   subject to   c + A d = 0,
+
+c = (k(x(T)) - y_d, and the penalty row log(x_pen / P*) while a bound is near), A = dc/dlambda, g
+= dJ/dlambda, H a damped BFGS approximation of the Lagrangian's Hessian started from the exact
+Hessian of the quadratic terms (a control effort's is constant: 2 W kron G, G the basis' Gram
+matrix on the integration grid).  The penalty row is an inequality (the penalty may fall below
+its target): it enters the step only where the step would raise the penalty above P*, and leaves
+when its multiplier says the objective pulls away from the bound.  Every trial is brought back
+onto the plans by the iteration's own Gauss-Newton steps before its objective is compared
+(Armijo on J + nu^T c, which takes out the first-order effect of what the restoration leaves of
+c; halving the step), so the iterates stay plans.  The phase stops at first-order
+optimality: the relative projected gradient
+
+    optimality = ||g + A^T nu|| / ||g||,   nu the least-squares multipliers,
+
+below ``solver.optimality_tolerance`` with ||e|| below ``solver.tolerance``.
+"""
+
+from __future__ import annotations
+
+from typing import NamedTuple
+
+import numpy as np
+
+from .costs import ControlEffort
+from .integrators import INTEGRATORS
+from .objective import effort_gram
+from .problem import REGULARIZER
+from .result import Status
+
+#: The penalty row is considered once the penalty exceeds this fraction of its target P*.
+ROW_ACTIVATION = 1e-2
+#: Armijo's sufficient-decrease fraction and the most halvings of a step.
+ARMIJO = 1e-4
+MAX_TRIALS = 30
+#: A trial is brought back to ||e|| <= RESTORE_AIM * tolerance in at most RESTORE_STEPS steps.
+RESTORE_AIM = 0.1
+RESTORE_STEPS = 4
+#: Singular values below this fraction of the largest are discarded in the multiplier estimate.
+RCOND = 1e-13
+
+
+class Model(NamedTuple):
+    """The quadratic program's data at one lambda."""
+
+    c: np.ndarray  # the goal's rows k(x(T)) - y_d
+    A: np.ndarray  # their Jacobian
+    c_pen: float  # log(x_pen / P*), or -inf without bounds
+    a_pen: np.ndarray | None  # its gradient, where the penalty is near its target
+    cost: float  # J
+    g: np.ndarray  # dJ/dlambda
+
+    def infeasibility(self) -> float:
+        return float(np.abs(self.c).sum() + max(0.0, self.c_pen))
+
+
+def model(planner, evaluation) -> Model:
+    """The objective, the goal's rows and the penalty row at an evaluation (with its Jacobians)."""
+    problem = planner.problem
+    objective = problem.objective
+    target = planner.penalty_goal
+    c = problem.target.error(evaluation.final_state)
+    A = problem.target.jacobian(evaluation.final_state) @ evaluation.jacobian
+    c_pen, a_pen = -np.inf, None
+    if problem.penalty and evaluation.penalty > 0:
+        c_pen = float(np.log(evaluation.penalty / target))
+        if evaluation.penalty > ROW_ACTIVATION * target:
+            rho = planner.settings.regularization * target
+            a_pen = (evaluation.penalty_gradient + rho * evaluation.cost_gradients[REGULARIZER]) / evaluation.penalty
+    terms = slice(1, None)  # Problem.costs: the regularizer, then the objective's terms
+    return Model(c, A, c_pen, a_pen, objective.value(evaluation.costs[terms]),
+                 objective.gradient(evaluation.cost_gradients[terms]))
+
+
+def _kkt(H: np.ndarray, g: np.ndarray, A: np.ndarray, c: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """(d, nu) of min g^T d + d^T H d / 2 s.t. c + A d = 0 (H positive definite)."""
+    s, r = H.shape[0], A.shape[0]
+    K = np.block([[H, A.T], [A, np.zeros((r, r))]])
+    rhs = np.concatenate((-g, -c))
+    try:
+        solution = np.linalg.solve(K, rhs)
+    except np.linalg.LinAlgError:
+        solution = np.linalg.lstsq(K, rhs, rcond=RCOND)[0]
+    return solution[:s], solution[s:]
+
+
+def step(H: np.ndarray, m: Model) -> tuple[np.ndarray, np.ndarray, bool]:
+    """The quadratic program's step d, the multipliers and whether the penalty row is in it."""
+    d, nu = _kkt(H, m.g, m.A, m.c)
+    if m.a_pen is None or (m.c_pen <= 0 and m.c_pen + m.a_pen @ d <= 0):
+        return d, nu, False
+    d2, nu2 = _kkt(H, m.g, np.vstack((m.A, m.a_pen)), np.concatenate((m.c, [m.c_pen])))
+    if m.c_pen > 0 or nu2[-1] >= 0:  # the bound holds the step back (or must be restored)
+        return d2, nu2, True
+    return d, nu, False
+
+
+def optimality(m: Model, with_penalty: bool) -> float:
+    """||g + A^T nu|| / ||g|| with the least-squares multipliers nu of the rows in force."""
+    A = np.vstack((m.A, m.a_pen)) if with_penalty and m.a_pen is not None else m.A
+    norm = float(np.linalg.norm(m.g))
+    if norm == 0.0:
+        return 0.0
+    nu = np.linalg.lstsq(A.T, -m.g, rcond=RCOND)[0]
+    return float(np.linalg.norm(m.g + A.T @ nu)) / norm
+
+
+def initial_hessian(problem, lam: np.ndarray, m: Model) -> np.ndarray:
+    """The exact Hessian of the control-effort terms (constant), plus a scaled identity for the
+    others (BFGS learns them, and the constraints' curvature)."""
+    s = lam.size
+    H = np.zeros((s, s))
+    scale = 0.0
+    settings = problem.settings
+    for weight, cost in problem.objective.terms:
+        if isinstance(cost, ControlEffort):
+            weights = np.ones(problem.robot.m) if cost.weights is None else cost.weights
+            H += weight * effort_gram(problem.basis, settings.steps, INTEGRATORS[settings.integrator], weights)
+        else:
+            scale += weight
+    if scale or not np.any(H):
+        magnitude = abs(m.cost) / max(1.0, float(lam @ lam))
+        H += max(magnitude, 1e-8) * np.eye(s)
+    return H
+
+
+def bfgs(H: np.ndarray, s: np.ndarray, y: np.ndarray) -> np.ndarray:
+    """Powell's damped BFGS update of H (it stays positive definite)."""
+    Hs = H @ s
+    sHs = float(s @ Hs)
+    if sHs <= 0.0:
+        return H
+    sy = float(s @ y)
+    if sy < 0.2 * sHs:
+        theta = 0.8 * sHs / (sHs - sy)
+        y = theta * y + (1.0 - theta) * Hs
+        sy = float(s @ y)
+    return H - np.outer(Hs, Hs) / sHs + np.outer(y, y) / sy
+
+
+def _lagrangian(m: Model, nu: np.ndarray, with_penalty: bool) -> float:
+    """J + nu^T c on the rows in force: on the plans (c ~ 0) the objective, with the first-order
+    effect of what the restoration leaves of c taken out (the line search compares these)."""
+    c = np.append(m.c, m.c_pen) if with_penalty and m.a_pen is not None else m.c
+    return m.cost + float(nu[: c.size] @ c)
+
+
+def restore(planner, lam: np.ndarray, evaluation):
+    """Back onto the plans: Gauss-Newton steps of the iteration (19) (full steps, the planner's
+    own rows) until ||e|| <= ``RESTORE_AIM`` times the tolerance; (lambda, evaluation, steps) or
+    None where that takes more than ``RESTORE_STEPS`` or the motion stops being finite."""
+    aim = RESTORE_AIM * planner.settings.tolerance
+    for steps in range(RESTORE_STEPS + 1):
+        if not evaluation.finite:
+            return None
+        e = planner.error(evaluation)
+        if float(np.linalg.norm(e)) <= aim:
+            return lam, evaluation, steps
+        if steps == RESTORE_STEPS:
+            return None
+        lam = lam + planner.direction(planner.jacobian(evaluation), e)
+        evaluation = planner.end_point_map(lam, jacobian=True)
+    return None
+
+
+def optimize(planner, lam: np.ndarray, evaluation, history: list, budget: int):
+    """The optimality phase from a plan ``lam`` (its ``evaluation`` with Jacobians) on the
+    single-shooting map: (status, lambda, evaluation, optimality) after at most ``budget``
+    iterations, each appended to ``history`` and reported as phase ``optimization``.
+
+    Each iteration takes the quadratic program's step, brings the trial back onto the plans
+    (:func:`restore`) and accepts it where the objective fell by Armijo's fraction of the
+    predicted decrease, halving the step otherwise; the iterates stay plans."""
+    settings = planner.settings
+    shooting = planner.end_point_map
+    restored = restore(planner, lam, evaluation)
+    if restored is not None:
+        lam, evaluation, _ = restored
+    m = model(planner, evaluation)
+    H = initial_hessian(planner.problem, lam, m)
+    measure = np.inf
+    for _ in range(budget):
+        d, nu, with_penalty = step(H, m)
+        measure = optimality(m, with_penalty)
+        norm = float(np.linalg.norm(planner.error(evaluation)))
+        if norm <= settings.tolerance and measure <= settings.optimality_tolerance:
+            return Status.CONVERGED, lam, evaluation, measure
+        slope = min(float(m.g @ d), 0.0)
+        merit = _lagrangian(m, nu, with_penalty)
+        alpha, trials, found = 1.0, 0, None
+        while trials < MAX_TRIALS:
+            trials += 1
+            back = restore(planner, lam + alpha * d, shooting(lam + alpha * d, jacobian=True))
+            if back is not None:
+                trials += back[2]  # the restoration's evaluations
+                trial_model = model(planner, back[1])
+                if _lagrangian(trial_model, nu, with_penalty) <= merit + ARMIJO * alpha * slope:
+                    found = back[0], back[1], trial_model
+                    break
+            alpha *= 0.5
+        if found is None:
+            return (Status.SUBOPTIMAL if norm <= settings.tolerance else Status.STALLED), lam, evaluation, measure
+        new_lam, evaluation, new = found
+        rows = np.vstack((m.A, m.a_pen)) if with_penalty and m.a_pen is not None else m.A
+        new_rows = np.vstack((new.A, new.a_pen)) if with_penalty and new.a_pen is not None else new.A
+        if new_rows.shape == rows.shape:
+            H = bfgs(H, new_lam - lam, (new.g + new_rows.T @ nu) - (m.g + rows.T @ nu))
+        lam, m = new_lam, new
+        if planner.record(evaluation, alpha, trials, "optimization", history, optimality(m, with_penalty)):
+            return Status.STOPPED, lam, evaluation, optimality(m, with_penalty)
+    d, nu, with_penalty = step(H, m)
+    measure = optimality(m, with_penalty)
+    norm = float(np.linalg.norm(planner.error(evaluation)))
+    if norm <= settings.tolerance and measure <= settings.optimality_tolerance:
+        return Status.CONVERGED, lam, evaluation, measure
+    return (Status.SUBOPTIMAL if norm <= settings.tolerance else Status.MAX_ITERATIONS), lam, evaluation, measure
