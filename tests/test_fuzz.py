@@ -34,7 +34,9 @@ BASE = {
     "goal": {"shoulder": [0, 0], "elbow": ["-pi/4", 0]},
     "bounds": [{"joint": "shoulder", "quantity": "velocity", "lower": -7.5, "upper": 7.5}],
     "control": {"basis": "fourier", "harmonics": 3},
-    "solver": {"gamma": 0.5, "steps": 60, "max_iterations": 2, "integrator": "rk4", "refinements": 0},
+    "objective": {"control_effort": {"weight": 1.0, "weights": {"shoulder": 2.0}}, "torque_effort": 0.1},
+    "solver": {"gamma": 0.5, "steps": 60, "max_iterations": 2, "integrator": "rk4", "refinements": 0,
+               "optimality_tolerance": 1e-6},
 }
 
 HOSTILE = [

@@ -130,12 +130,16 @@ class Progress:
             self._refinement = it.refinement
         elif it.restart and self._phase is not None and it.phase != self._phase:
             self._note(f"{self._phase} gave up after {it.iteration} iterations: {it.phase} from lambda0")
+        elif it.phase == "optimization" and self._phase != "optimization":
+            self._note("a plan is found: the objective now descends among the plans")
         self._phase = it.phase
         margin = "" if math.isinf(it.bound_margin) else f"  margin {it.bound_margin:+.4f}"
         line = (
             f"iter {it.iteration:4d}  |e| {it.error_norm:.3e}  end-point {it.end_point_error:.3e}  "
             f"penalty {it.penalty:.2e}{margin}  step {it.step:.3g}"
         )
+        if not math.isnan(it.cost):
+            line += f"  cost {it.cost:.6g}" + ("" if math.isnan(it.optimality) else f"  optimality {it.optimality:.1e}")
         if self.live:
             self.stream.write("\r\033[K" + line)
             self._open = True

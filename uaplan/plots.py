@@ -127,17 +127,25 @@ def plot_controls(problem: Problem, result, out_dir: str) -> str:
 
 
 def plot_convergence(problem: Problem, result, out_dir: str) -> str:
-    """||e|| per iteration on a log scale (figs. 6 and 10)."""
+    """||e|| per iteration on a log scale (figs. 6 and 10); with an objective, its value on a
+    second axis."""
     plt = _pyplot()
+    costs = np.asarray(getattr(result, "costs", None) if getattr(result, "costs", None) is not None else [])
+    with_cost = costs.size and np.any(np.isfinite(costs))
     fig, ax = plt.subplots(figsize=(7, 3.5))
     norms = np.asarray(result.error_norms)
     ax.semilogy(np.arange(norms.size), norms, marker=".", color="C0")
     ax.axhline(problem.settings.tolerance, color="k", linestyle=":", linewidth=1.2, label="tolerance")
     ax.set_xlabel("iteration")
     ax.set_ylabel("||e||")
-    ax.set_title("convergence of the imbalanced Jacobian iteration")
+    ax.set_title("convergence of the imbalanced Jacobian iteration" + (" and the objective" if with_cost else ""))
     ax.grid(alpha=0.3, which="both")
-    ax.legend(fontsize=8)
+    ax.legend(fontsize=8, loc="upper center")
+    if with_cost:
+        right = ax.twinx()
+        right.plot(np.arange(costs.size), costs, marker=".", color="C1", label="objective")
+        right.set_ylabel("objective J", color="C1")
+        right.legend(fontsize=8, loc="upper right")
     return _save(fig, out_dir, "convergence.png")
 
 

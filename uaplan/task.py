@@ -24,10 +24,11 @@ from .errors import FILE, MISSING, ModelError, ProblemError, TaskError, shorten,
 from .goals import FrameGoal
 from .integrators import INTEGRATORS
 from .kernel import KERNELS
+from .objective import TERMS, Objective
 from .problem import Problem, SolverSettings
 from .robot import EXAMPLE_ROBOT_DATA_PREFIX, Robot, load_model
 
-TOP_KEYS = ("robot", "horizon", "start", "goal", "bounds", "control", "solver")
+TOP_KEYS = ("robot", "horizon", "start", "goal", "bounds", "control", "objective", "solver")
 ROBOT_KEYS = ("urdf", "passive", "friction", "gravity")
 FRAME_GOAL_KEYS = ("frame", "position", "point", "axes", "rest")
 BOUND_KEYS = ("joint", "quantity", "lower", "upper", "urdf_limit")
@@ -289,8 +290,9 @@ def task_from_mapping(data: Any, base_dir: str = ".", path: str | None = None) -
     settings = _settings(data.get("solver"))
     bounds, origins = _bounds(robot, data.get("bounds"))
     basis, initial = _control(robot, _required(data, "control", "control"), horizon)
+    objective = _objective(robot, data.get("objective"))
     try:
-        problem = Problem(robot, start, goal, basis, bounds, initial, settings)
+        problem = Problem(robot, start, goal, basis, bounds, initial, settings, objective=objective)
     except ProblemError as e:
         raise _problem_task_error(e, origins, passive) from e
     return Task(problem, path, urdf)
@@ -518,6 +520,46 @@ def _control(robot: Robot, spec: Any, horizon: float) -> tuple[ControlBasis, np.
         initial = _list(initial, "control.initial", f"{parameters} numbers")
         initial = np.array([parse_number(v, f"control.initial[{i}]") for i, v in enumerate(initial)])
     return basis, initial
+
+
+#: The keys of an objective term given as a mapping.
+OBJECTIVE_TERM_KEYS = ("weight", "weights")
+
+
+def _objective(robot: Robot, spec: Any) -> Objective | None:
+    """``objective``: none (the default), a term's name, or a mapping of terms to weights or to
+    ``{weight, weights: {joint: w}}``, e.g. ``{control_effort: 1, torque_effort: 0.1}``."""
+    names = (*TERMS, "duration", "none")
+    if spec is None or spec == "none":
+        return None
+    if isinstance(spec, str):
+        spec = {_name(spec, "objective", names): 1.0}
+    spec = _mapping(spec, "objective", names[:-1])
+    if not spec:
+        raise TaskError("objective", dict(spec), "names no term (terms: " + ", ".join(TERMS) + "; or none)")
+    if "duration" in spec:
+        raise TaskError("objective.duration", spec["duration"], "needs a free horizon (horizon: {min, max, "
+                        "initial}), which this uaplan does not plan yet: minimize control_effort or torque_effort")
+    terms = []
+    for name, value in spec.items():
+        key = f"objective.{name}"
+        weight, weights = value, None
+        if isinstance(value, Mapping):
+            value = _mapping(value, key, OBJECTIVE_TERM_KEYS)
+            weight = value.get("weight", 1.0)
+            if "weights" in value:
+                weights = {joint: parse_number(w, f"{key}.weights.{joint}")
+                           for joint, w in _mapping(value["weights"], f"{key}.weights").items()}
+        weight = parse_number(weight, f"{key}.weight" if isinstance(spec[name], Mapping) else key)
+        if not 0 < weight <= limits.WEIGHT:
+            raise TaskError(f"{key}.weight" if isinstance(spec[name], Mapping) else key, weight,
+                            f"must be a number in (0, {limits.WEIGHT:g}]")
+        try:
+            cost = TERMS[name]() if weights is None else TERMS[name].by_joint(robot, weights)
+        except ProblemError as e:
+            raise TaskError(f"{key}.{e.argument}", e.value, e.reason) from None
+        terms.append((weight, cost))
+    return Objective(terms)
 
 
 def _settings(spec: Any) -> SolverSettings:
