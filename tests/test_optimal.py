@@ -226,3 +226,39 @@ def test_solve_with_an_objective_writes_its_cost_and_optimality(tmp_path, capsys
     loaded = uaplan.load_result(tmp_path / "r.npz")
     assert loaded.cost == saved["cost"] and loaded.optimality == saved["optimality"]
     assert main(["plot", str(task), str(tmp_path / "r.npz"), "--out", str(tmp_path / "figures")]) == 0
+
+
+@pytest.mark.slow
+def test_minimum_torque_lowers_the_integral_and_the_peak_and_matches_an_independent_optimizer():
+    """rr_min_torque.yaml: the torque effort of the feedback law (3) falls below the first plan's
+    without raising the peak torque, and equals the local optimum scipy's SLSQP finds from the
+    first plan with the goal as its constraint (the bounds are not active there: checked)."""
+    from scipy.optimize import minimize
+
+    problem = _paper("rr_min_torque")
+    free = uaplan.plan(uaplan.Problem(problem.robot, problem.start, problem.goal, problem.basis, problem.bounds,
+                                      problem.initial, problem.settings))
+    optimal = uaplan.plan(problem)
+    assert free.success and optimal.success and optimal.optimality <= 1e-6
+
+    def integral(result):
+        return float(np.trapezoid(np.sum(result.tau**2, axis=1), result.t))
+
+    assert integral(optimal) < 0.6 * integral(free)
+    assert np.abs(optimal.tau).max() <= np.abs(free.tau).max()
+    epm, goal = problem.end_point_map(), problem.target
+
+    def cost(lam):
+        trajectory = epm(lam, jacobian=True)
+        return trajectory.costs[1], trajectory.cost_gradients[1]
+
+    def end_jacobian(lam):
+        trajectory = epm(lam, jacobian=True)
+        return goal.jacobian(trajectory.final_state) @ trajectory.jacobian
+
+    reference = minimize(cost, free.lam, jac=True, method="SLSQP", options={"maxiter": 500, "ftol": 1e-14},
+                         constraints=[{"type": "eq", "fun": lambda lam: goal.error(epm(lam).final_state),
+                                       "jac": end_jacobian}])
+    assert reference.success, reference.message
+    assert uaplan.verify(problem, reference.x).bounds_held  # the bounds do not bind at that optimum
+    assert optimal.cost == pytest.approx(reference.fun, rel=1e-3)
