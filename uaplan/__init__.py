@@ -26,6 +26,7 @@ from .restarts import plan
 from .problem import Problem, SolverSettings
 from .playback import export_html, play
 from .goals import FrameGoal, Goal, StateGoal
+from .objective import Objective
 from .penalty import Penalty, smooth_plus
 from .plots import plot_result
 from .result import PlanResult, SavedResult, Status, load_result
@@ -52,6 +53,7 @@ __all__ = [
     "Joint",
     "LegendreBasis",
     "ModelError",
+    "Objective",
     "OutputError",
     "Penalty",
     "PlanResult",

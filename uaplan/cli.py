@@ -204,6 +204,10 @@ def describe(task: Task) -> str:
                 lines.append(f"bound: {lower:g} <= {label} <= {upper:g}")
     else:
         lines.append("bounds: none")
+    objective = problem.objective
+    lines.append("objective: none (the first plan found)" if objective is None else
+                 f"objective: minimize {objective.describe()} (optimality tolerance "
+                 f"{problem.settings.optimality_tolerance:g})")
     s = problem.settings
     lines.append(f"solver: gamma {s.gamma:g}, tolerance {s.tolerance:g}, {s.integrator} x {s.steps} steps, "
                  f"beta {s.beta:g}, "
