@@ -93,10 +93,109 @@ def run_ipopt(case):
         stats["return_status"]
 
 
+def _rr_torque(x, u):
+    """tau of the feedback law (3) for the RR-bar of urdf/rr.urdf (uniform rods l = 0.5, m1 = 1,
+    m2 = 0.5, no friction): M11 u + M12 ddq2 + N1 with ddq2 of the paper's Sec. 4.2."""
+    import casadi as ca
+
+    l1, c1, c2, m1, m2 = 0.5, 0.25, 0.25, 1.0, 0.5
+    I1, I2 = m1 * 0.5**2 / 12, m2 * 0.5**2 / 12
+    q2, dq1, dq2 = x[2], x[1], x[3]
+    M11 = I1 + I2 + m1 * c1**2 + m2 * (l1**2 + c2**2 + 2 * l1 * c2 * ca.cos(q2))
+    M12 = I2 + m2 * (c2**2 + l1 * c2 * ca.cos(q2))
+    M22 = I2 + m2 * c2**2
+    N1 = -m2 * l1 * c2 * ca.sin(q2) * (2 * dq1 * dq2 + dq2**2)
+    N2 = m2 * l1 * c2 * ca.sin(q2) * dq1**2
+    ddq2 = -(M12 * u + N2) / M22
+    return M11 * u + M12 * ddq2 + N1, ca.vertcat(dq1, u, dq2, ddq2)
+
+
+def torque_case(repeats: int) -> None:
+    """examples/rr_min_torque.yaml: the least integral of tau^2 under every bound of
+    rr_actuator_limits.yaml, uaplan against IPOPT over the same basis, grid and quadrature."""
+    import casadi as ca
+
+    problem = uaplan.load_task(os.path.join(os.path.dirname(HERE), "examples", "rr_min_torque.yaml")).problem
+    x, u = ca.SX.sym("x", 4), ca.SX.sym("u")
+    tau, rhs = _rr_torque(x, u)
+    # the symbolic torque law against uaplan's Pinocchio one
+    law = ca.Function("law", [x, u], [tau])
+    rng = np.random.default_rng(0)
+    for _ in range(5):
+        xs, us = rng.normal(size=4), rng.normal(size=1)
+        assert abs(float(law(xs, us[0])) - problem.system.torque(xs, us)[0]) < 1e-9, "torque law"
+    f, torque = ca.Function("f", [x, u], [rhs]), law
+    scheme, basis, T, steps = INTEGRATORS["rk4"], problem.basis, problem.horizon, problem.settings.steps
+    h, nf = T / steps, basis.n_functions
+    grid = np.linspace(0.0, T, steps + 1)
+    phi = basis.values(grid[:-1, None] + h * np.asarray(scheme.c)[None, :])
+    lam, xk, p = ca.SX.sym("lam", nf), ca.SX.sym("x", 4), ca.SX.sym("p", 4 * nf)
+    us = [ca.dot(p[i * nf:(i + 1) * nf], lam) for i in range(4)]
+    z1 = xk
+    k1 = f(z1, us[0])
+    z2 = xk + h / 2 * k1
+    k2 = f(z2, us[1])
+    z3 = xk + h / 2 * k2
+    k3 = f(z3, us[2])
+    z4 = xk + h * k3
+    k4 = f(z4, us[3])
+    effort = h * sum(b * torque(z, v) ** 2 for b, z, v in zip(scheme.b, (z1, z2, z3, z4), us))
+    acc = ca.SX.sym("a")  # the effort, accumulated as a fifth state
+    step = ca.Function("step", [ca.vertcat(xk, acc), p, lam],
+                       [ca.vertcat(xk + h / 6 * (k1 + 2 * k2 + 2 * k3 + k4), acc + effort)])
+    started = time.perf_counter()
+    X0 = ca.DM(list(np.asarray(problem.start, float)) + [0.0])
+    rows = ca.DM(phi.reshape(steps, -1).T)
+    trajectory = step.mapaccum("roll", steps)(X0, rows, ca.repmat(lam, 1, steps))
+    J = trajectory[4, -1]
+    constraints = [trajectory[:4, -1] - ca.DM(np.asarray(problem.goal, float))]
+    lower, upper = [0.0] * 4, [0.0] * 4
+    grid_phi = ca.DM(basis.values(grid[1:]))  # u on the grid points
+    taus = ca.vertcat(*[torque(trajectory[:4, k], ca.dot(grid_phi[k, :].T, lam)) for k in range(steps)])
+    for bound in problem.bounds:
+        if bound.kind == "state":
+            values = trajectory[bound.index, :].T
+        elif bound.kind == "control":
+            values = ca.mtimes(grid_phi, lam)
+        else:
+            values = taus
+        constraints.append(values)
+        lower += [bound.lower] * steps
+        upper += [bound.upper] * steps
+    # IPOPT's exact Hessian through the 1000 torque constraints took more than 10 minutes here;
+    # its limited-memory quasi-Newton Hessian is the setting a CasADi user would reach for
+    solver = ca.nlpsol("solver", "ipopt", {"x": lam, "f": J, "g": ca.vertcat(*constraints)},
+                       {"ipopt.print_level": 0, "ipopt.sb": "yes", "print_time": False, "ipopt.tol": 1e-10,
+                        "ipopt.hessian_approximation": "limited-memory"})
+    build = time.perf_counter() - started
+    times, solution = [], None
+    for _ in range(repeats):
+        started = time.perf_counter()
+        solution = solver(x0=np.asarray(problem.initial, float), lbg=lower, ubg=upper)
+        times.append(time.perf_counter() - started)
+    ipopt_lam = np.array(solution["x"]).ravel()
+    ours = [run_uaplan_problem(problem) for _ in range(repeats)]
+    check = uaplan.verify(problem, ipopt_lam)
+    ipopt_cost = problem.end_point_map()(ipopt_lam).costs[1]
+    print(f"rr_min_torque      uaplan {ours[-1][1]:10.4f} {ours[-1][2]:5d} {statistics.median(o[0] for o in ours):10.3f}"
+          f"  optimality {ours[-1][3]:.1e}")
+    print(f"rr_min_torque      ipopt  {ipopt_cost:10.4f} {int(solver.stats()['iter_count']):5d} "
+          f"{statistics.median(times):10.3f}  {solver.stats()['return_status']}, verified "
+          f"{check.success and check.terminal_error < 1e-6 and check.bounds_held}, graph built in {build:.2f} s "
+          f"(its own quadrature: {float(solution['f']):.4f})")
+    print(f"{'':18s} uaplan / ipopt cost: {ours[-1][1] / ipopt_cost:.4f}")
+
+
+def run_uaplan_problem(problem):
+    started = time.perf_counter()
+    result = uaplan.plan(problem)
+    return time.perf_counter() - started, result.cost, result.iterations, result.optimality
+
+
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--repeats", type=int, default=3)
-    parser.add_argument("--cases", default=",".join(PAPER))
+    parser.add_argument("--cases", default=",".join(PAPER) + ",rr_min_torque")
     args = parser.parse_args()
     chosen = [c for c in CASES if c.name in args.cases.split(",")]
     header = (f"{'case':18s} {'tool':7s} {'cost':>10s} {'iter':>5s} {'median [s]':>10s} {'verified':>8s} "
@@ -118,6 +217,8 @@ def main() -> None:
             print(f"{case.name:18s} {name:7s} {cost:10.4f} {iterations:5d} {statistics.median(r[0] for r in runs):10.3f} "
                   f"{'yes' if verified else 'no':>8s} {check.terminal_error:9.1e} {margin:8.4f}  {note}", flush=True)
         print(f"{'':18s} uaplan / ipopt cost: {rows['uaplan'] / rows['ipopt']:.4f}")
+    if "rr_min_torque" in args.cases.split(","):
+        torque_case(args.repeats)
 
 
 if __name__ == "__main__":
