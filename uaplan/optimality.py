@@ -34,7 +34,7 @@ import numpy as np
 from .costs import ControlEffort
 from .integrators import INTEGRATORS
 from .objective import effort_gram
-from .problem import REGULARIZER
+from .problem import OBJECTIVE, REGULARIZER
 from .result import Status
 
 #: The penalty row is considered once the penalty exceeds this fraction of its target P*.
@@ -59,9 +59,6 @@ class Model(NamedTuple):
     cost: float  # J
     g: np.ndarray  # dJ/dlambda
 
-    def infeasibility(self) -> float:
-        return float(np.abs(self.c).sum() + max(0.0, self.c_pen))
-
 
 def model(planner, evaluation) -> Model:
     """The objective, the goal's rows and the penalty row at an evaluation (with its Jacobians)."""
@@ -76,9 +73,8 @@ def model(planner, evaluation) -> Model:
         if evaluation.penalty > ROW_ACTIVATION * target:
             rho = planner.settings.regularization * target
             a_pen = (evaluation.penalty_gradient + rho * evaluation.cost_gradients[REGULARIZER]) / evaluation.penalty
-    terms = slice(1, None)  # Problem.costs: the regularizer, then the objective's terms
-    return Model(c, A, c_pen, a_pen, objective.value(evaluation.costs[terms]),
-                 objective.gradient(evaluation.cost_gradients[terms]))
+    return Model(c, A, c_pen, a_pen, objective.value(evaluation.costs[OBJECTIVE]),
+                 objective.gradient(evaluation.cost_gradients[OBJECTIVE]))
 
 
 def _kkt(H: np.ndarray, g: np.ndarray, A: np.ndarray, c: np.ndarray) -> tuple[np.ndarray, np.ndarray]:

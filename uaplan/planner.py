@@ -61,7 +61,7 @@ from .controllability import check_gram_rank
 from .handover import lifted_phase
 from .optimality import optimize
 from .end_point_map import Trajectory
-from .problem import REGULARIZER, Problem
+from .problem import OBJECTIVE, REGULARIZER, Problem
 from .result import PlanResult, Status
 from .shooting import ShootingEvaluation, ShootingMap
 from .step_search import StepSearch, StepState
@@ -148,7 +148,7 @@ class ImbalancedJacobianPlanner:
     def cost(self, evaluation) -> float:
         """The objective's value at an evaluation (NaN without an objective)."""
         objective = self.problem.objective
-        return math.nan if objective is None else objective.value(evaluation.costs[REGULARIZER + 1:])
+        return math.nan if objective is None else objective.value(evaluation.costs[OBJECTIVE])
 
     def record(self, evaluation, alpha: float, trials: int, phase: str, history: list,
                optimality: float = math.nan) -> bool:

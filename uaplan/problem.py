@@ -30,6 +30,8 @@ from .robot import Robot
 #: Where the regularizer sits among :attr:`Problem.costs` (the running costs the end-point map
 #: integrates; an objective's terms will follow it).
 REGULARIZER = 0
+#: Where the objective's terms sit among :attr:`Problem.costs`: after the regularizer.
+OBJECTIVE = slice(REGULARIZER + 1, None)
 
 
 @dataclass(frozen=True)
