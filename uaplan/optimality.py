@@ -59,6 +59,12 @@ class Model(NamedTuple):
     cost: float  # J
     g: np.ndarray  # dJ/dlambda
 
+    def rows(self, with_penalty: bool) -> tuple[np.ndarray, np.ndarray]:
+        """(c, A) of the rows in force: the goal's, and the penalty row where it is in the step."""
+        if with_penalty and self.a_pen is not None:
+            return np.append(self.c, self.c_pen), np.vstack((self.A, self.a_pen))
+        return self.c, self.A
+
 
 def model(planner, evaluation) -> Model:
     """The objective, the goal's rows and the penalty row at an evaluation (with its Jacobians)."""
@@ -94,7 +100,8 @@ def step(H: np.ndarray, m: Model) -> tuple[np.ndarray, np.ndarray, bool]:
     d, nu = _kkt(H, m.g, m.A, m.c)
     if m.a_pen is None or (m.c_pen <= 0 and m.c_pen + m.a_pen @ d <= 0):
         return d, nu, False
-    d2, nu2 = _kkt(H, m.g, np.vstack((m.A, m.a_pen)), np.concatenate((m.c, [m.c_pen])))
+    c, A = m.rows(True)
+    d2, nu2 = _kkt(H, m.g, A, c)
     if m.c_pen > 0 or nu2[-1] >= 0:  # the bound holds the step back (or must be restored)
         return d2, nu2, True
     return d, nu, False
@@ -102,7 +109,7 @@ def step(H: np.ndarray, m: Model) -> tuple[np.ndarray, np.ndarray, bool]:
 
 def optimality(m: Model, with_penalty: bool) -> float:
     """||g + A^T nu|| / ||g|| with the least-squares multipliers nu of the rows in force."""
-    A = np.vstack((m.A, m.a_pen)) if with_penalty and m.a_pen is not None else m.A
+    _, A = m.rows(with_penalty)
     norm = float(np.linalg.norm(m.g))
     if norm == 0.0:
         return 0.0
@@ -146,7 +153,7 @@ def bfgs(H: np.ndarray, s: np.ndarray, y: np.ndarray) -> np.ndarray:
 def _lagrangian(m: Model, nu: np.ndarray, with_penalty: bool) -> float:
     """J + nu^T c on the rows in force: on the plans (c ~ 0) the objective, with the first-order
     effect of what the restoration leaves of c taken out (the line search compares these)."""
-    c = np.append(m.c, m.c_pen) if with_penalty and m.a_pen is not None else m.c
+    c, _ = m.rows(with_penalty)
     return m.cost + float(nu[: c.size] @ c)
 
 
@@ -183,13 +190,14 @@ def optimize(planner, lam: np.ndarray, evaluation, history: list, budget: int):
         lam, evaluation, _ = restored
     m = model(planner, evaluation)
     H = initial_hessian(planner.problem, lam, m)
-    measure = np.inf
-    for _ in range(budget):
+    for taken in range(budget + 1):  # the last pass only judges the last step
         d, nu, with_penalty = step(H, m)
         measure = optimality(m, with_penalty)
         norm = float(np.linalg.norm(planner.error(evaluation)))
         if norm <= settings.tolerance and measure <= settings.optimality_tolerance:
             return Status.CONVERGED, lam, evaluation, measure
+        if taken == budget:
+            break
         slope = min(float(m.g @ d), 0.0)
         merit = _lagrangian(m, nu, with_penalty)
         alpha, trials, found = 1.0, 0, None
@@ -206,16 +214,10 @@ def optimize(planner, lam: np.ndarray, evaluation, history: list, budget: int):
         if found is None:
             return (Status.SUBOPTIMAL if norm <= settings.tolerance else Status.STALLED), lam, evaluation, measure
         new_lam, evaluation, new = found
-        rows = np.vstack((m.A, m.a_pen)) if with_penalty and m.a_pen is not None else m.A
-        new_rows = np.vstack((new.A, new.a_pen)) if with_penalty and new.a_pen is not None else new.A
+        (_, rows), (_, new_rows) = m.rows(with_penalty), new.rows(with_penalty)
         if new_rows.shape == rows.shape:
             H = bfgs(H, new_lam - lam, (new.g + new_rows.T @ nu) - (m.g + rows.T @ nu))
         lam, m = new_lam, new
         if planner.record(evaluation, alpha, trials, "optimization", history, optimality(m, with_penalty)):
             return Status.STOPPED, lam, evaluation, optimality(m, with_penalty)
-    d, nu, with_penalty = step(H, m)
-    measure = optimality(m, with_penalty)
-    norm = float(np.linalg.norm(planner.error(evaluation)))
-    if norm <= settings.tolerance and measure <= settings.optimality_tolerance:
-        return Status.CONVERGED, lam, evaluation, measure
     return (Status.SUBOPTIMAL if norm <= settings.tolerance else Status.MAX_ITERATIONS), lam, evaluation, measure

@@ -130,8 +130,9 @@ def plot_convergence(problem: Problem, result, out_dir: str) -> str:
     """||e|| per iteration on a log scale (figs. 6 and 10); with an objective, its value on a
     second axis."""
     plt = _pyplot()
-    costs = np.asarray(getattr(result, "costs", None) if getattr(result, "costs", None) is not None else [])
-    with_cost = costs.size and np.any(np.isfinite(costs))
+    costs = getattr(result, "costs", None)  # a result file of an older uaplan has none
+    costs = np.zeros(0) if costs is None else np.asarray(costs, dtype=float)
+    with_cost = bool(costs.size) and bool(np.any(np.isfinite(costs)))
     fig, ax = plt.subplots(figsize=(7, 3.5))
     norms = np.asarray(result.error_norms)
     ax.semilogy(np.arange(norms.size), norms, marker=".", color="C0")
