@@ -98,7 +98,7 @@ void ControlSystem::dynamics(const Vector& x, const Vector& u, Vector& dx, bool 
     if (p.kinds[j] == CONTINUOUS) {
       p.q[iq] = std::cos(p.theta[j]);
       p.q[iq + 1] = std::sin(p.theta[j]);
-    } else {
+    } else if (p.kinds[j] == REVOLUTE || p.kinds[j] == PRISMATIC) {
       p.q[iq] = p.theta[j];
     }
   }

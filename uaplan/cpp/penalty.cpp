@@ -51,7 +51,7 @@ double Penalty::rate(const Vector& x, const Vector& u, const Vector& tau, const 
       grad_x[idx] += dz;
     } else if (kind == CONTROL) {
       grad_u[idx] += dz;
-    } else {  // TORQUE: the codes were checked on construction
+    } else if (kind == TORQUE) {
       grad_x.noalias() += dz * dtau_dx.row(idx).transpose();
       grad_u.noalias() += dz * dtau_du.row(idx).transpose();
     }
