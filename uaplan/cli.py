@@ -28,7 +28,7 @@ from . import limits
 from .errors import ModelError, OutputError, ResultFileError, UaplanError, shorten
 from .outputs import check_output_directory, check_output_file, write_atomically
 from .controllability import check_gram_rank, gram_rank
-from .planner import Iteration
+from .iteration import Iteration
 from .restarts import plan
 from .result import load_result
 from .robot import EXAMPLE_ROBOT_DATA_PREFIX

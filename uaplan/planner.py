@@ -53,12 +53,13 @@ from __future__ import annotations
 
 import math
 import time
-from typing import Callable, NamedTuple
+from typing import Callable
 
 import numpy as np
 
 from .controllability import check_gram_rank
 from .handover import lifted_phase
+from .iteration import Iteration
 from .optimality import optimize
 from .end_point_map import Trajectory
 from .problem import OBJECTIVE, REGULARIZER, Problem
@@ -74,49 +75,6 @@ ROW_ACTIVATION = 1e-2
 PROGRESS = 1e-3
 #: Singular values of J below this fraction of the largest are discarded.
 RCOND = 1e-13
-
-
-class Iteration(NamedTuple):
-    """Progress report passed to the callback after lambda0 and after every iteration.
-
-    Attributes:
-        iteration: Iteration number (0 for lambda0).
-        error_norm: ||e|| after the iteration.
-        end_point_error: ||x(T) - x_d||.
-        penalty: x_pen(T).
-        step: Step factor alpha taken (0 for lambda0).
-        trials: End-point evaluations the step search needed.
-        bound_margin: Smallest distance to a bound on the integration grid (torques on 101 of its
-            points; negative when violated; ``inf`` without bounds).
-        phase: ``"single shooting"`` or ``"multiple shooting"``.
-        restart: True for the report of a new start (single shooting from lambda0 after
-            multiple shooting gave up, or a refined grid); it takes no step, so ``iteration``
-            repeats the count of steps taken before it.
-        attempt: Which initial guess is being solved (1 for lambda0; ``plan(restarts=K)``).
-        refinement: How many times the grid has been refined in this attempt.
-        steps: Integration steps of the grid the iteration runs on.
-        cost: The objective's value (NaN without an objective).
-        optimality: The objective's relative projected gradient, in the ``optimization`` phase
-            (:mod:`uaplan.optimality`; NaN before it).
-
-    The callback that receives it can end the run: returning True or raising ``StopIteration``
-    stops the planner with status ``STOPPED`` (the result holds the last iterate, re-simulated).
-    """
-
-    iteration: int
-    error_norm: float
-    end_point_error: float
-    penalty: float
-    step: float
-    trials: int
-    bound_margin: float
-    phase: str = "single shooting"
-    restart: bool = False
-    attempt: int = 1
-    refinement: int = 0
-    steps: int = 0
-    cost: float = math.nan
-    optimality: float = math.nan
 
 
 class ImbalancedJacobianPlanner:

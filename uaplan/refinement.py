@@ -11,7 +11,8 @@ import numpy as np
 
 from .errors import ProblemError
 from .integrators import INTEGRATORS
-from .planner import ImbalancedJacobianPlanner, Iteration
+from .iteration import Iteration
+from .planner import ImbalancedJacobianPlanner
 from .problem import Problem
 from .result import PlanResult, Status
 

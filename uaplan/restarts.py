@@ -16,7 +16,7 @@ import numpy as np
 
 from . import limits, validation
 from .errors import ModelError, ProblemError
-from .planner import Iteration
+from .iteration import Iteration
 from .problem import Problem
 from .refinement import solve_refining
 from .result import PlanResult, Status
