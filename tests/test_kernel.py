@@ -86,9 +86,9 @@ def test_the_kernel_exports_its_codes_and_refuses_unknown_ones():
     args = (np.zeros((steps * stages, 1)), np.zeros((steps * stages, nf)), np.zeros((4, 4)), np.ones(4) / 4, 0.1,
             np.zeros(4))
     with pytest.raises(ValueError, match="unknown bound kind code 7"):
-        built.integrate(*args, [7], [0], np.zeros(1), np.ones(1), 100.0, [0], [np.zeros(0)], False, False)
+        built.integrate(*args, [7], [0], np.zeros(1), np.ones(1), 100.0, [0], [np.zeros(0)], False, False, 0.0)
     with pytest.raises(ValueError, match="unknown cost kind code 5"):
-        built.integrate(*args, [], [], np.zeros(0), np.zeros(0), 100.0, [0, 5], [np.zeros(0)] * 2, False, False)
+        built.integrate(*args, [], [], np.zeros(0), np.zeros(0), 100.0, [0, 5], [np.zeros(0)] * 2, False, False, 0.0)
     with pytest.raises(ValueError, match="unknown basis kind code 9"):
         built.resimulate(np.zeros((1, 3)), 9, np.ones(1), 1.0, np.zeros(4), 1e-11, 1e-12, np.linspace(0, 1, 3),
                          np.zeros((16, 16)), np.zeros(12), np.zeros(16), np.zeros(13), np.zeros(13), np.zeros((4, 16)),

@@ -5,7 +5,8 @@ further scalar state, J = integral over [0, T] of L(x(t), u(t), tau(t)) dt, with
 discrete gradient d J / d lambda from the same sensitivities as x(T) (both kernels).  What a cost
 is *for* is not its business: the planner decides.  Today's one use is the regularization of the
 penalty row (11), whose integrand is :class:`StateSquared` r(x) = x^T x; efforts to minimize
-(:class:`ControlEffort`, :class:`TorqueEffort`) are members ready for an objective.
+(:class:`ControlEffort`, :class:`TorqueEffort`) and time (:class:`Duration`) are members an
+objective (:mod:`uaplan.objective`) weighs.
 
 A member implements :meth:`~RunningCost.value` and :meth:`~RunningCost.derivatives` at one
 stage (and may vectorize :meth:`~RunningCost.values` along a motion); the chain rule through
@@ -190,5 +191,31 @@ class TorqueEffort(_Weighted):
         return np.einsum("ki,i,ki->k", tau, self._w(tau.shape[-1]), tau)
 
 
+class Duration(RunningCost):
+    """L = 1: its integral is the horizon T.  It depends on no state, control or torque, so its
+    only derivative is the one by a free horizon (:mod:`uaplan.horizon`), dT/dT = 1, which the
+    end-point map's time scaling gives exactly; with a fixed horizon it is a constant."""
+
+    kind = "duration"
+
+    def value(self, x, u=None, tau=None) -> float:
+        return 1.0
+
+    def derivatives(self, x, u, tau=None):
+        return 1.0, np.zeros(np.shape(x)), np.zeros(np.shape(u)), None
+
+    def values(self, x, u=None, tau=None) -> np.ndarray:
+        return np.ones(len(x))
+
+    def compiled_spec(self):
+        return self.kind, []
+
+    def __eq__(self, other):
+        return type(other) is type(self)
+
+    def __hash__(self):
+        return hash(type(self))
+
+
 #: The members by kind name, for task files and messages.
-COSTS: dict[str, type[RunningCost]] = {c.kind: c for c in (StateSquared, ControlEffort, TorqueEffort)}
+COSTS: dict[str, type[RunningCost]] = {c.kind: c for c in (StateSquared, ControlEffort, TorqueEffort, Duration)}

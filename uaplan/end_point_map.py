@@ -11,13 +11,19 @@ The Jacobian is the exact derivative of that *discrete* map: each stage
 k_i = F(z + h sum_j a_ij k_j, u(t + c_i h)) is differentiated,
 dk_i = A_i (dz + h sum_j a_ij dk_j) + B_i P(t + c_i h), so that it agrees with finite differences
 of the map to rounding level.  The two scalar states do not feed back into x, so only dx/dlambda is
-propagated; their gradients are accumulated along the way.  Which cost is the regularizer
+propagated; their gradients are accumulated along the way.
+
+A free horizon (:mod:`uaplan.horizon`) is evaluated by time scaling t = T sigma: the basis is
+scaled with T, so the stage controls are fixed in sigma and only the step h = T / steps changes;
+the derivative by T is then one more sensitivity column whose direct part is that of every h in
+the scheme, d(h a_ij k_j)/dT = h a_ij k_j / T (likewise for the step and the integrals).  Which cost is the regularizer
 r(x) = x^T x of (11) and which (if any) an objective is the planner's to decide: the map only
 integrates the integrands it is given, by default r(x) alone.
 """
 
 from __future__ import annotations
 
+import math
 from typing import NamedTuple, Sequence
 
 import numpy as np
@@ -42,7 +48,8 @@ class Trajectory(NamedTuple):
         penalty: x_pen(T), the integrated bound penalty of (10).
         costs: The integrals J_c(T) of the map's running costs, in their order (k,).
         jacobian: dx(T)/dlambda (2n, s), or None when not asked for; with the state
-            sensitivity d(x(T))/d(x0, lambda) (2n, 2n + s).
+            sensitivity d(x(T))/d(x0, lambda) (2n, 2n + s); evaluated at a free horizon, one
+            more column at the end, d/dT.
         penalty_gradient: dx_pen(T)/dlambda (s,) (or d/d(x0, lambda)), or None.
         cost_gradients: dJ_c(T)/dlambda (k, s) (or d/d(x0, lambda)), or None.
     """
@@ -157,7 +164,7 @@ class EndPointMap:
         return np.asarray(lam, float).reshape(self.m, self.basis.n_functions)
 
     def __call__(self, lam: np.ndarray, jacobian: bool = False, x0: np.ndarray | None = None,
-                 state_sensitivity: bool = False) -> Trajectory:
+                 state_sensitivity: bool = False, horizon: float | None = None) -> Trajectory:
         """Integrate the regularized system (11) for parameters lambda.
 
         Args:
@@ -166,6 +173,8 @@ class EndPointMap:
             x0: Initial state (2n,) instead of the map's own.
             state_sensitivity: The derivatives also with respect to x0: the Jacobian is then
                 (2n, 2n + s), d/dx0 first, and the penalty and regularization gradients (2n + s,).
+            horizon: Evaluate at this horizon T instead of the basis' (the basis scaled with T,
+                so u(t) = P(t T0 / T) lambda): the derivatives then end with the column d/dT.
         """
         lam = np.asarray(lam, float)
         if lam.shape != (self.parameter_size,):
@@ -174,22 +183,36 @@ class EndPointMap:
         if x0.shape != (self.n,):
             raise ValueError(f"x0 must have length {self.n}, got shape {x0.shape}")
         lead = self.n if (jacobian and state_sensitivity) else 0
+        scale = 1.0
+        if horizon is not None:
+            horizon = float(horizon)
+            if not (math.isfinite(horizon) and horizon > 0):
+                raise ValueError(f"the horizon must be a positive number, got {horizon}")
+            scale = horizon / self.horizon
         if self._compiled is not None:
-            return self._integrate_compiled(lam, jacobian, x0, lead)
-        return self._integrate(lam, jacobian, x0, lead)
+            return self._integrate_compiled(lam, jacobian, x0, lead, scale, horizon)
+        return self._integrate(lam, jacobian, x0, lead, scale, horizon)
 
-    def _integrate_compiled(self, lam: np.ndarray, jacobian: bool, x0: np.ndarray, lead: int) -> Trajectory:
+    def _integrate_compiled(self, lam: np.ndarray, jacobian: bool, x0: np.ndarray, lead: int, scale: float,
+                            horizon: float | None) -> Trajectory:
         U = self.controls(lam).reshape(self.steps * self.integrator.stages, self.m)
         phi, a, b, h, *members = self._compiled_args
-        X, S, pen, costs, dpen, dcosts = self._compiled.integrate(U, phi, a, b, h, x0, *members, jacobian, lead > 0)
+        rate = 0.0 if horizon is None else 1.0 / horizon
+        X, S, pen, costs, dpen, dcosts = self._compiled.integrate(U, phi, a, b, h * scale, x0, *members, jacobian,
+                                                                  lead > 0, rate)
         u = self._phi_grid @ self._coefficients(lam).T
-        return Trajectory(self.t, X, u, float(pen), costs, S, dpen, dcosts)
+        return Trajectory(self.t * scale, X, u, float(pen), costs, S, dpen, dcosts)
 
     # ----------------------------------------------------------------------------------------
-    def _integrate(self, lam: np.ndarray, jacobian: bool, x0: np.ndarray, lead: int) -> Trajectory:
-        h, n = self.h, self.n
-        s = lead + self.parameter_size  # columns: d/dx0 (lead of them), then d/dlambda
+    def _integrate(self, lam: np.ndarray, jacobian: bool, x0: np.ndarray, lead: int, scale: float = 1.0,
+                   horizon: float | None = None) -> Trajectory:
+        h, n = self.h * scale, self.n
+        free = jacobian and horizon is not None
+        rate = 1.0 / horizon if (free and horizon is not None) else 0.0  # d h / dT = h / T
+        # columns: d/dx0 (lead of them), then d/dlambda, then d/dT with a free horizon
+        s = lead + self.parameter_size + int(free)
         m, nf = self.m, self.basis.n_functions
+        ps = slice(lead, lead + m * nf)  # the d/dlambda columns
         system, penalty, costs, needs_torque = self.system, self.penalty, self.costs, self.needs_torque
         # (stage, weight, [(j, h a_ij)]) with the step size folded in once
         couplings = self.integrator.couplings()
@@ -218,6 +241,8 @@ class EndPointMap:
                         for j, ha in coupling:
                             xs = xs + ha * ks[j]
                             Ss = Ss + ha * dks[j]
+                        if free and coupling:  # (Ss is a new array here)
+                            Ss[:, -1] += rate * (xs - x)  # the direct part of d(h a_ij k_j)/dT
                         torque = (None, None, None)
                         if w and needs_torque:  # the torques' Jacobians in the same pass
                             ki, A, B, *torque = system.dynamics_jacobians_and_torque(xs, Uk[i])
@@ -225,7 +250,7 @@ class EndPointMap:
                             ki, A, B = system.dynamics_and_jacobians(xs, Uk[i])
                         # B P(t): column block c of P(t) is e_c phi(t)^T.
                         dki = A @ Ss
-                        dki[:, lead:] += (B[:, :, None] * phik[i][None, None, :]).reshape(n, m * nf)
+                        dki[:, ps] += (B[:, :, None] * phik[i][None, None, :]).reshape(n, m * nf)
                         dks.append(dki)
                         if w:
                             dS_sum += w * dki
@@ -234,13 +259,13 @@ class EndPointMap:
                                 value[c] += w * cv
                                 dcost[c] += w * (gx @ Ss)
                                 if np.any(gu):
-                                    dcost[c, lead:] += w * (gu[:, None] * phik[i][None, :]).ravel()
+                                    dcost[c, ps] += w * (gu[:, None] * phik[i][None, :]).ravel()
                             if penalty:
                                 pv, gx, gu = penalty.value_and_gradient(xs, Uk[i], *torque)
                                 pen += w * pv
                                 # du/dlambda = P(t): control c's block is phi(t)^T
                                 dpen += w * (gx @ Ss)
-                                dpen[lead:] += w * (gu[:, None] * phik[i][None, :]).ravel()
+                                dpen[ps] += w * (gu[:, None] * phik[i][None, :]).ravel()
                     else:
                         for j, ha in coupling:
                             xs = xs + ha * ks[j]
@@ -261,10 +286,16 @@ class EndPointMap:
                 X[k + 1] = x
                 if jacobian:
                     S = S + h * dS_sum
+                    if free:
+                        S[:, -1] += rate * h * dx_sum
                 if not np.all(np.isfinite(x)):
                     X[k + 2:] = np.nan
                     break
         u = self._phi_grid @ self._coefficients(lam).T
+        t = self.t * scale
         if not jacobian:
-            return Trajectory(self.t, X, u, float(h * pen), h * value)
-        return Trajectory(self.t, X, u, float(h * pen), h * value, S, h * dpen, h * dcost)
+            return Trajectory(t, X, u, float(h * pen), h * value)
+        if free:  # the integrals' own h
+            dpen[-1] += rate * pen
+            dcost[:, -1] += rate * value
+        return Trajectory(t, X, u, float(h * pen), h * value, S, h * dpen, h * dcost)

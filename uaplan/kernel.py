@@ -31,13 +31,16 @@ except ImportError:  # built without the compiled kernel
 KERNELS = ("auto", "python", "compiled")
 #: The joint and bound kind names uaplan uses, which the kernel must export codes for.
 JOINT_KIND_NAMES = ("revolute", "prismatic", "continuous")
+#: The version of the kernel's ``integrate`` arguments this uaplan calls (2: with the free
+#: horizon's column).
+ABI = 2
 
 
 def _codes_match() -> bool:
     """Whether the built kernel exports a code for every joint kind uaplan has, and the tables of
     the bound, cost and basis kinds it integrates."""
     try:
-        return (set(JOINT_KIND_NAMES) <= set(_kernel.JOINT_KINDS)
+        return (getattr(_kernel, "ABI", 1) == ABI and set(JOINT_KIND_NAMES) <= set(_kernel.JOINT_KINDS)
                 and all(isinstance(table, dict) for table in (_kernel.BOUND_KINDS, _kernel.COST_KINDS,
                                                               _kernel.BASIS_KINDS)))
     except AttributeError:  # a kernel built from older sources

@@ -10,7 +10,7 @@ Costs::Costs(const std::vector<int>& kinds, const std::vector<Vector>& weights, 
     check_code(kinds[c], COST_KIND_COUNT, "cost kind");
     needs_torque_ = needs_torque_ || kinds[c] == TORQUE_EFFORT;
     if (weights_[c].size() == 0) weights_[c] = Vector::Ones(control_dim);
-    if (kinds[c] != STATE_SQUARED && weights_[c].size() != control_dim)
+    if ((kinds[c] == CONTROL_EFFORT || kinds[c] == TORQUE_EFFORT) && weights_[c].size() != control_dim)
       throw std::invalid_argument("a cost's weights must be one per active joint");
   }
 }
@@ -38,6 +38,8 @@ void Costs::accumulate(double w, const Vector& xs, const Vector& u, const Vector
         for (Index k = 0; k < u.size(); ++k)
           gradient[c].segment(lead + k * nf, nf) += (w * gu[k]) * phi.row(row).transpose();
       }
+    } else if (kinds_[c] == DURATION) {
+      value[c] += w;  // no dependence on x, u or tau
     } else {
       throw std::invalid_argument("unknown cost kind");  // checked on construction
     }

@@ -9,8 +9,9 @@
 namespace uaplan {
 
 // The cost kinds the compiled kernel integrates, exported to Python as COST_KINDS (kernel.cpp):
-// x^T x (the regularizer r(x) of (11)), u^T W u and tau^T W tau (W diagonal).
-enum CostKind { STATE_SQUARED = 0, CONTROL_EFFORT = 1, TORQUE_EFFORT = 2, COST_KIND_COUNT = 3 };
+// x^T x (the regularizer r(x) of (11)), u^T W u and tau^T W tau (W diagonal), and 1 (the
+// duration T, whose only derivative is the free horizon's, from the integrator).
+enum CostKind { STATE_SQUARED = 0, CONTROL_EFFORT = 1, TORQUE_EFFORT = 2, DURATION = 3, COST_KIND_COUNT = 4 };
 
 class Costs {
  public:

@@ -7,14 +7,17 @@ namespace uaplan {
 
 Integration integrate(ControlSystem& system, const Matrix& U, const Matrix& phi, const Matrix& a, const Vector& b,
                       double h, const Vector& x0, const Penalty& penalty, const Costs& costs, bool jacobian,
-                      bool state_sensitivity) {
+                      bool state_sensitivity, double horizon_rate) {
   const Index n = system.state_dim(), m = system.control_dim(), nb = system.passive_dim();
   const Index stages = b.size();
   const Index steps = U.rows() / stages;
   const Index nf = phi.cols();
-  // sensitivity columns: d/dx0 first when asked for (lead of them), then d/dlambda
+  // sensitivity columns: d/dx0 first when asked for (lead of them), then d/dlambda, then d/dT
+  // with a free horizon: the stage controls are fixed in sigma = t / T, and h = T / steps
+  // (times the segment's share), so every h in the scheme has the direct derivative h / T
   const Index lead = (jacobian && state_sensitivity) ? n : 0;
-  const Index s = lead + m * nf;
+  const bool free_horizon = jacobian && horizon_rate != 0.0;
+  const Index s = lead + m * nf + (free_horizon ? 1 : 0);
   const bool torque = penalty.needs_torque() || costs.needs_torque();
   const Matrix& A = system.A();
   const Matrix& B = system.B();
@@ -46,6 +49,7 @@ Integration integrate(ControlSystem& system, const Matrix& U, const Matrix& phi,
         xs += ha * ks[j];
         if (jacobian) Ss += ha * dks[j];
       }
+      if (free_horizon) Ss.col(s - 1) += horizon_rate * (xs - x);  // d(h sum_j a_ij k_j)/dT, direct part
       const Index row = k * stages + i;
       u = U.row(row).transpose();
       const double w = b[i];
@@ -76,6 +80,7 @@ Integration integrate(ControlSystem& system, const Matrix& U, const Matrix& phi,
     }
     x += h * dx_sum;
     if (jacobian) S += h * dS_sum;
+    if (free_horizon) S.col(s - 1) += (horizon_rate * h) * dx_sum;
     X.row(k + 1) = x.transpose();
     if (!x.allFinite()) {
       X.bottomRows(steps - k - 1).setConstant(std::numeric_limits<double>::quiet_NaN());
@@ -83,6 +88,10 @@ Integration integrate(ControlSystem& system, const Matrix& U, const Matrix& phi,
     }
   }
   Integration out{X, S, h * pen, h * cost, Vector(), Matrix()};
+  if (free_horizon) {  // the integrals' own h
+    dpen[s - 1] += horizon_rate * pen;
+    for (Index c = 0; c < costs.size(); ++c) dcost[c][s - 1] += horizon_rate * cost[c];
+  }
   if (jacobian) {
     out.dpenalty = h * dpen;
     out.dcosts.resize(costs.size(), s);

@@ -21,8 +21,9 @@ struct Integration {
 
 // Explicit Runge-Kutta (tableau a, b; step h) over U.rows() / stages steps under the controls U
 // at the stage times, phi the basis values there; see EndPointMap._integrate for the meaning.
+// horizon_rate = 1 / T (T the whole horizon) adds the column d/dT of a free horizon, 0 leaves it out.
 Integration integrate(ControlSystem& system, const Matrix& U, const Matrix& phi, const Matrix& a, const Vector& b,
                       double h, const Vector& x0, const Penalty& penalty, const Costs& costs, bool jacobian,
-                      bool state_sensitivity);
+                      bool state_sensitivity, double horizon_rate = 0.0);
 
 }  // namespace uaplan

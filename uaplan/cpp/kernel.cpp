@@ -40,11 +40,12 @@ class Kernel {
   py::tuple integrate(const Matrix& U, const Matrix& phi, const Matrix& a, const Vector& b, double h,
                       const Vector& x0, const std::vector<int>& bound_kinds, const IndexVector& bound_index,
                       const Vector& lower, const Vector& upper, double beta, const std::vector<int>& cost_kinds,
-                      const std::vector<Vector>& cost_weights, bool jacobian, bool state_sensitivity) {
+                      const std::vector<Vector>& cost_weights, bool jacobian, bool state_sensitivity,
+                      double horizon_rate) {
     const Penalty penalty(bound_kinds, bound_index, lower, upper, beta);
     const Costs costs(cost_kinds, cost_weights, system_.control_dim());
     const Integration r = uaplan::integrate(system_, U, phi, a, b, h, x0, penalty, costs, jacobian,
-                                            state_sensitivity);
+                                            state_sensitivity, horizon_rate);
     if (!jacobian) return py::make_tuple(r.X, py::none(), r.penalty, r.costs, py::none(), py::none());
     return py::make_tuple(r.X, r.S, r.penalty, r.costs, r.dpenalty, r.dcosts);
   }
@@ -88,6 +89,7 @@ PYBIND11_MODULE(_kernel, module) {
   costs["state_squared"] = int(STATE_SQUARED);
   costs["control_effort"] = int(CONTROL_EFFORT);
   costs["torque_effort"] = int(TORQUE_EFFORT);
+  costs["duration"] = int(DURATION);
   bases["fourier"] = int(FOURIER);
   bases["legendre"] = int(LEGENDRE);
   bases["bspline"] = int(BSPLINE);
@@ -95,6 +97,8 @@ PYBIND11_MODULE(_kernel, module) {
   module.attr("BOUND_KINDS") = bounds;
   module.attr("COST_KINDS") = costs;
   module.attr("BASIS_KINDS") = bases;
+  // The version of integrate()'s arguments (2: the free horizon's horizon_rate), checked by kernel.py.
+  module.attr("ABI") = 2;
   py::class_<Kernel>(module, "Kernel")
       .def(py::init<const std::vector<int>&, const Matrix&, const std::vector<int>&, const std::vector<Matrix>&,
                     const Vector&, const Matrix&, const std::vector<Matrix>&, const Vector&, const Vector&,
