@@ -34,22 +34,31 @@ class DoubleIntegrator:
         return self.dynamics(x, u), self.A, self.B
 
 
-def _stand_in_planner(goal, steps=1000, harmonics=3, T=1.0):
+def _stand_in_planner(goal, steps=1000, harmonics=3, T=1.0, objective=None, free_horizon=None):
     """The optimality phase's view of a planner, built from the stand-in system: its problem
-    (objective, goal rows, no bounds), its settings and its single-shooting map."""
+    (objective, goal rows, no bounds), its settings and its single-shooting map (with a free
+    horizon: of z = (lambda, T))."""
     basis = FourierBasis(harmonics, T)
+    objective = objective or Objective([ControlEffort()])
     epm = EndPointMap(DoubleIntegrator(), basis, np.zeros(2), steps, Penalty([], 100.0, 2, 1), RK4, "python",
-                      costs=[StateSquared(), ControlEffort()])
+                      costs=[StateSquared(), *objective.costs])
     target = SimpleNamespace(error=lambda x: x - goal, jacobian=lambda x: np.eye(2))
-    problem = SimpleNamespace(objective=Objective([ControlEffort()]), target=target, penalty=epm.penalty,
-                              robot=SimpleNamespace(m=1), basis=basis)
+    s = basis.n_functions
+    problem = SimpleNamespace(objective=objective, target=target, penalty=epm.penalty,
+                              robot=SimpleNamespace(m=1), basis=basis, free_horizon=free_horizon,
+                              parameter_size=s)
+    problem.split_plan = lambda z: (z[:s], T if free_horizon is None else float(z[s]))
+    problem.at_horizon = lambda horizon: SimpleNamespace(basis=basis.with_horizon(horizon))
+    if free_horizon is not None:
+        epm_free = epm
+        epm = lambda z, jacobian=False: epm_free(z[:s], jacobian=jacobian, horizon=z[s])  # noqa: E731
     settings = SimpleNamespace(tolerance=1e-10, optimality_tolerance=1e-9, regularization=1e-6, steps=steps,
                                integrator="rk4")
     problem.settings = settings
     history = []
     planner = SimpleNamespace(problem=problem, settings=settings, end_point_map=epm, penalty_goal=0.5e-10,
                               error=lambda ev: ev.final_state - goal, jacobian=lambda ev: ev.jacobian,
-                              direction=lambda J, e: np.linalg.lstsq(J, -e, rcond=None)[0])
+                              direction=lambda J, e, z=None: np.linalg.lstsq(J, -e, rcond=None)[0])
     planner.record = lambda ev, alpha, trials, phase, h, optimality=np.nan: h.append(alpha) and False
     return planner, basis, history
 
@@ -73,6 +82,35 @@ def test_minimum_effort_on_a_linear_system_is_the_least_norm_solution():
     assert status is Status.CONVERGED and optimality <= 1e-9 and len(history) <= 3
     np.testing.assert_allclose(lam, exact, rtol=0, atol=1e-8)
     assert evaluation.costs[1] == pytest.approx(exact @ G @ exact, rel=1e-9)
+
+
+def test_effort_plus_weighted_duration_with_a_free_horizon_has_its_closed_form_horizon():
+    """Rest to rest over a distance D on a double integrator, minimizing J = integral u^2 + w T
+    with T free: by time scaling the least-norm effort at horizon T is E1 D^2 / T^3 (E1 the
+    least-norm effort at T = 1, by Gauss-Legendre quadrature as above), so
+    T* = (3 E1 D^2 / w)^(1/4), and J* = E1 D^2 / T*^3 + w T*."""
+    from uaplan.costs import Duration
+    from uaplan.horizon import FreeHorizon
+
+    D, w = 1.0, 2.0
+    goal = np.array([D, 0.0])
+    planner, basis, history = _stand_in_planner(goal, objective=Objective([ControlEffort(), (w, Duration())]),
+                                                free_horizon=FreeHorizon(0.2, 5.0))
+    nodes, weights = np.polynomial.legendre.leggauss(200)
+    t = 0.5 * (nodes + 1.0)
+    phi = basis.with_horizon(1.0).values(t)
+    G = phi.T @ (0.5 * weights[:, None] * phi)
+    M = np.vstack((((1.0 - t) * 0.5 * weights) @ phi, (0.5 * weights) @ phi))
+    least = np.linalg.solve(G, M.T @ np.linalg.solve(M @ np.linalg.solve(G, M.T), goal))
+    E1 = least @ G @ least
+    T_star = (3.0 * E1 * D ** 2 / w) ** 0.25
+    # a plan at T = 1 to start from (the least-norm one), away from T*
+    z0 = np.append(least, 1.0)
+    status, z, evaluation, optimality = optimize(planner, z0, planner.end_point_map(z0, jacobian=True), history, 60)
+    assert status is Status.CONVERGED and optimality <= 1e-9
+    assert z[-1] == pytest.approx(T_star, rel=1e-7)
+    assert planner.problem.objective.value(evaluation.costs[1:]) == pytest.approx(E1 * D ** 2 / T_star ** 3
+                                                                                + w * T_star, rel=1e-9)
 
 
 def test_the_effort_gram_is_the_exact_hessian_of_the_discrete_integral(rng):

@@ -196,7 +196,11 @@ def describe(task: Task) -> str:
         lines.append(f"    {j.name:16s} {j.kind:10s} {role:8s} friction {robot.damping[j.idx_v]:g}")
     lines.append(f"  gravity: {np.array2string(robot.gravity, precision=4)}")
     lines.append("  state x: " + ", ".join(f"x{i + 1} = {label}" for i, label in enumerate(robot.state_labels)))
-    lines.append(f"horizon: {problem.horizon:g} s; basis: {problem.basis!r}; {problem.parameter_size} parameters")
+    if problem.free_horizon is None:
+        lines.append(f"horizon: {problem.horizon:g} s; basis: {problem.basis!r}; {problem.parameter_size} parameters")
+    else:
+        lines.append(f"horizon: {problem.free_horizon.describe()}, from {problem.initial_horizon:g} s (the basis "
+                     f"scaled with it); basis: {problem.basis!r}; {problem.parameter_size} parameters and T")
     lines.append(f"goal: {problem.target.describe()}")
     if problem.bounds:
         for b in problem.bounds:

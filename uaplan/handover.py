@@ -37,11 +37,11 @@ def lifted_phase(planner, lam: np.ndarray, history):
     status, z, _ = planner.iterate(lifted, z, first, history, planner.settings.max_iterations,
                                    patience=LIFTED_PATIENCE)
     if status is Status.STOPPED:
-        lam = z[: problem.parameter_size]
+        lam = z[: problem.plan_size]
         return lam, planner.end_point_map(lam), False, True
     if status is not Status.CONVERGED:  # the paper's single shooting from lambda0 instead
         return lam, planner.end_point_map(lam, jacobian=True), True, False
-    lam = z[: problem.parameter_size]
+    lam = z[: problem.plan_size]
     evaluation = planner.end_point_map(lam)  # the sensitivities only if a step is needed
     if not (evaluation.finite and np.linalg.norm(planner.error(evaluation)) <= planner.settings.tolerance):
         evaluation = planner.end_point_map(lam, jacobian=True)

@@ -15,12 +15,12 @@ from typing import Iterable
 import numpy as np
 
 from . import limits
-from .costs import ControlEffort, RunningCost, TorqueEffort
+from .costs import ControlEffort, Duration, RunningCost, TorqueEffort
 from .errors import ProblemError, shorten
 
 #: The task file's names of the objective's terms.
-TERMS: dict[str, type[ControlEffort] | type[TorqueEffort]] = {"control_effort": ControlEffort,
-                                                              "torque_effort": TorqueEffort}
+TERMS: dict[str, type[RunningCost]] = {"control_effort": ControlEffort, "torque_effort": TorqueEffort,
+                                      "duration": Duration}
 
 #: Largest weight of a term.
 MAX_WEIGHT = limits.WEIGHT

@@ -32,6 +32,7 @@ from typing import NamedTuple
 import numpy as np
 
 from .costs import ControlEffort
+from .horizon import AT_BOUND
 from .integrators import INTEGRATORS
 from .objective import effort_gram
 from .problem import OBJECTIVE, REGULARIZER
@@ -95,21 +96,46 @@ def _kkt(H: np.ndarray, g: np.ndarray, A: np.ndarray, c: np.ndarray) -> tuple[np
     return solution[:s], solution[s:]
 
 
-def step(H: np.ndarray, m: Model) -> tuple[np.ndarray, np.ndarray, bool]:
-    """The quadratic program's step d, the multipliers and whether the penalty row is in it."""
+def step(H: np.ndarray, m: Model, horizon=None) -> tuple[np.ndarray, np.ndarray, bool, tuple | None]:
+    """The quadratic program's step d, the multipliers, whether the penalty row is in it, and the
+    free horizon's bound row (column, T - bound) where the step would take T across a bound
+    (``horizon``: (column, T, :class:`~uaplan.horizon.FreeHorizon`), None for a fixed horizon)."""
     d, nu = _kkt(H, m.g, m.A, m.c)
-    if m.a_pen is None or (m.c_pen <= 0 and m.c_pen + m.a_pen @ d <= 0):
-        return d, nu, False
-    c, A = m.rows(True)
-    d2, nu2 = _kkt(H, m.g, A, c)
-    if m.c_pen > 0 or nu2[-1] >= 0:  # the bound holds the step back (or must be restored)
-        return d2, nu2, True
-    return d, nu, False
+    with_penalty = False
+    if m.a_pen is not None and not (m.c_pen <= 0 and m.c_pen + m.a_pen @ d <= 0):
+        c, A = m.rows(True)
+        d2, nu2 = _kkt(H, m.g, A, c)
+        if m.c_pen > 0 or nu2[-1] >= 0:  # the bound holds the step back (or must be restored)
+            d, nu, with_penalty = d2, nu2, True
+    if horizon is None:
+        return d, nu, with_penalty, None
+    column, T, bounds = horizon
+    if bounds.contains(T + d[column]):
+        return d, nu, with_penalty, None
+    limit = bounds.max if T + d[column] > bounds.max else bounds.min
+    bound_row = (column, T - limit)
+    c, A = _with_bound(m.rows(with_penalty), bound_row)
+    d, nu = _kkt(H, m.g, A, c)
+    return d, nu, with_penalty, bound_row
 
 
-def optimality(m: Model, with_penalty: bool) -> float:
-    """||g + A^T nu|| / ||g|| with the least-squares multipliers nu of the rows in force."""
-    _, A = m.rows(with_penalty)
+def _with_bound(rows: tuple[np.ndarray, np.ndarray], bound_row: tuple | None) -> tuple[np.ndarray, np.ndarray]:
+    """The rows in force with the free horizon's bound row T + d_T = bound appended."""
+    c, A = rows
+    if bound_row is None:
+        return c, A
+    column, gap = bound_row
+    e = np.zeros(A.shape[1])
+    e[column] = 1.0
+    return np.append(c, gap), np.vstack((A, e))
+
+
+def optimality(m: Model, with_penalty: bool, bound_row: tuple | None = None) -> float:
+    """||g + A^T nu|| / ||g|| with the least-squares multipliers nu of the rows in force (with a
+    free horizon's bound row where T is held on a bound)."""
+    if bound_row is not None and abs(bound_row[1]) > AT_BOUND * max(1.0, abs(bound_row[1])):
+        bound_row = None  # T is not on its bound yet: the row only ends the step there
+    _, A = _with_bound(m.rows(with_penalty), bound_row)
     norm = float(np.linalg.norm(m.g))
     if norm == 0.0:
         return 0.0
@@ -118,21 +144,27 @@ def optimality(m: Model, with_penalty: bool) -> float:
 
 
 def initial_hessian(problem, lam: np.ndarray, m: Model) -> np.ndarray:
-    """The exact Hessian of the control-effort terms (constant), plus a scaled identity for the
-    others (BFGS learns them, and the constraints' curvature)."""
-    s = lam.size
-    H = np.zeros((s, s))
+    """The exact Hessian of the control-effort terms in lambda (constant at a fixed horizon),
+    plus a scaled identity for the others and for a free horizon's T (BFGS learns them, and the
+    constraints' curvature)."""
+    size = lam.size
+    s = problem.parameter_size
+    _, horizon = problem.split_plan(lam)
+    basis = problem.at_horizon(horizon).basis
+    H = np.zeros((size, size))
     scale = 0.0
     settings = problem.settings
     for weight, cost in problem.objective.terms:
         if isinstance(cost, ControlEffort):
             weights = np.ones(problem.robot.m) if cost.weights is None else cost.weights
-            H += weight * effort_gram(problem.basis, settings.steps, INTEGRATORS[settings.integrator], weights)
+            H[:s, :s] += weight * effort_gram(basis, settings.steps, INTEGRATORS[settings.integrator], weights)
         else:
             scale += weight
     if scale or not np.any(H):
-        magnitude = abs(m.cost) / max(1.0, float(lam @ lam))
-        H += max(magnitude, 1e-8) * np.eye(s)
+        magnitude = abs(m.cost) / max(1.0, float(lam[:s] @ lam[:s]))
+        H[:s, :s] += max(magnitude, 1e-8) * np.eye(s)
+    if size > s:  # T: the objective's size over T^2
+        H[s, s] = max(abs(m.cost) / horizon ** 2, 1e-8)
     return H
 
 
@@ -170,7 +202,7 @@ def restore(planner, lam: np.ndarray, evaluation):
             return lam, evaluation, steps
         if steps == RESTORE_STEPS:
             return None
-        lam = lam + planner.direction(planner.jacobian(evaluation), e)
+        lam = lam + planner.direction(planner.jacobian(evaluation), e, lam)
         evaluation = planner.end_point_map(lam, jacobian=True)
     return None
 
@@ -189,10 +221,13 @@ def optimize(planner, lam: np.ndarray, evaluation, history: list, budget: int):
     if restored is not None:
         lam, evaluation, _ = restored
     m = model(planner, evaluation)
-    H = initial_hessian(planner.problem, lam, m)
+    problem = planner.problem
+    H = initial_hessian(problem, lam, m)
+    column = problem.parameter_size
     for taken in range(budget + 1):  # the last pass only judges the last step
-        d, nu, with_penalty = step(H, m)
-        measure = optimality(m, with_penalty)
+        horizon = None if problem.free_horizon is None else (column, float(lam[column]), problem.free_horizon)
+        d, nu, with_penalty, bound_row = step(H, m, horizon)
+        measure = optimality(m, with_penalty, bound_row)
         norm = float(np.linalg.norm(planner.error(evaluation)))
         if norm <= settings.tolerance and measure <= settings.optimality_tolerance:
             return Status.CONVERGED, lam, evaluation, measure
@@ -216,8 +251,9 @@ def optimize(planner, lam: np.ndarray, evaluation, history: list, budget: int):
         new_lam, evaluation, new = found
         (_, rows), (_, new_rows) = m.rows(with_penalty), new.rows(with_penalty)
         if new_rows.shape == rows.shape:
-            H = bfgs(H, new_lam - lam, (new.g + new_rows.T @ nu) - (m.g + rows.T @ nu))
+            mu = nu[: rows.shape[0]]  # (a free horizon's bound row is linear: no curvature)
+            H = bfgs(H, new_lam - lam, (new.g + new_rows.T @ mu) - (m.g + rows.T @ mu))
         lam, m = new_lam, new
-        if planner.record(evaluation, alpha, trials, "optimization", history, optimality(m, with_penalty)):
-            return Status.STOPPED, lam, evaluation, optimality(m, with_penalty)
+        if planner.record(evaluation, alpha, trials, "optimization", history, optimality(m, with_penalty, bound_row)):
+            return Status.STOPPED, lam, evaluation, optimality(m, with_penalty, bound_row)
     return (Status.SUBOPTIMAL if norm <= settings.tolerance else Status.MAX_ITERATIONS), lam, evaluation, measure

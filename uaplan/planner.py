@@ -59,6 +59,7 @@ import numpy as np
 
 from .controllability import check_gram_rank
 from .handover import lifted_phase
+from .horizon import project
 from .iteration import Iteration
 from .optimality import optimize
 from .end_point_map import Trajectory
@@ -75,6 +76,11 @@ ROW_ACTIVATION = 1e-2
 PROGRESS = 1e-3
 #: Singular values of J below this fraction of the largest are discarded.
 RCOND = 1e-13
+
+
+def _least_squares(J: np.ndarray, rhs: np.ndarray) -> np.ndarray:
+    """The minimum-norm least-squares solution of J d = rhs, by SVD."""
+    return np.linalg.lstsq(J, rhs, rcond=RCOND)[0]
 
 
 class ImbalancedJacobianPlanner:
@@ -142,14 +148,19 @@ class ImbalancedJacobianPlanner:
             J = np.vstack((J, row / evaluation.penalty))
         return J
 
-    @staticmethod
-    def direction(J: np.ndarray, e: np.ndarray) -> np.ndarray:
+    def direction(self, J: np.ndarray, e: np.ndarray, z: np.ndarray | None = None) -> np.ndarray:
         """d = -J^# e of (19): the minimum-norm least-squares solution of J d = -e, by SVD.
 
-        ``e`` may be longer than J (the penalty row left out): its first rows are used.
-        """
-        d, *_ = np.linalg.lstsq(J, -e[: J.shape[0]], rcond=RCOND)
-        return d
+        ``e`` may be longer than J (the penalty row left out): its first rows are used.  With a
+        free horizon and the unknowns ``z``, a direction that would take T (``z[s]``) out of its
+        bounds at the largest step factor is recomputed with T ending on the bound
+        (:func:`uaplan.horizon.project`)."""
+        rhs = -e[: J.shape[0]]
+        free = self.problem.free_horizon
+        if free is None or z is None:
+            return _least_squares(J, rhs)
+        column = self.problem.parameter_size
+        return project(J, rhs, column, float(z[column]), free, _least_squares, max(1.0, self.settings.max_step))
 
     def iterate(self, shooting, z, evaluation, history, budget, restart=False, patience=None):
         """The iteration (19) on ``shooting`` from z: (status, z, evaluation) after at most
@@ -174,7 +185,7 @@ class ImbalancedJacobianPlanner:
             if patience is not None and progressed >= patience:
                 return Status.STALLED, z, evaluation
             J = self.jacobian(evaluation)
-            d = self.direction(J, e)
+            d = self.direction(J, e, z)
             rows = J.shape[0]
             current = norm if rows >= e.size else float(np.linalg.norm(e[:rows]))
             found = self._search(shooting, z, d, step, current, best, rows)
@@ -205,7 +216,7 @@ class ImbalancedJacobianPlanner:
         settings, problem = self.settings, self.problem
         started = time.perf_counter()
         with np.errstate(over="ignore", invalid="ignore"):  # an overflowing motion is an infinite error, not a warning
-            lam = np.array(problem.initial, dtype=float)
+            lam = problem.initial_plan  # lambda0 (and T0 for a free horizon)
             history: list[tuple[float, float, float]] = []
             phase = None if self.shooting_map is None else lifted_phase(self, lam, history)
             stopped = False
@@ -230,8 +241,10 @@ class ImbalancedJacobianPlanner:
                 status, lam, evaluation, measure = optimize(self, lam, evaluation, history, budget)
         elapsed = time.perf_counter() - started
         norms, steps, costs = (np.array(column, dtype=float) for column in (list(zip(*history)) or [(), (), ()]))
-        return PlanResult.build(problem, lam, evaluation.trajectory, status, norms, steps, elapsed,
-                                verify(problem, lam), costs, measure)
+        lam, horizon = problem.split_plan(lam)
+        planned = problem.at_horizon(horizon)  # (itself for a fixed horizon)
+        return PlanResult.build(planned, lam, evaluation.trajectory, status, norms, steps, elapsed,
+                                verify(planned, lam), costs, measure)
 
     def _report(self, iteration: int, norm: float, evaluation: ShootingEvaluation, alpha: float, trials: int,
                 phase: str, restart: bool = False, optimality: float = math.nan) -> bool:

@@ -182,8 +182,9 @@ def _frame_camera(viewer, problem: Problem, result) -> Camera:
 def _configurations(problem: Problem, result) -> tuple[np.ndarray, list[np.ndarray]]:
     """Frame times and Pinocchio configurations of the motion, resampled at FRAME_RATE."""
     robot = problem.robot
-    frames = max(int(round(problem.horizon * FRAME_RATE)), 1) + 1
-    times = np.linspace(0.0, problem.horizon, frames)
+    horizon = float(result.t[-1])  # (a free horizon's: the one planned)
+    frames = max(int(round(horizon * FRAME_RATE)), 1) + 1
+    times = np.linspace(0.0, horizon, frames)
     x = np.array([np.interp(times, result.t, result.x[:, i]) for i in range(result.x.shape[1])]).T
     return times, [robot.configuration(robot.split(xi)[0]).copy() for xi in x]
 

@@ -207,6 +207,7 @@ def plot_result(problem: Problem, result, out_dir: str) -> list[str]:
     :func:`~uaplan.result.load_result`.
     """
     out_dir = check_output_directory("out_dir", out_dir, FIGURES)
+    problem = problem.at_horizon(float(result.t[-1]))  # a free horizon: the one planned
     if not np.all(np.isfinite(result.x)):
         raise ResultFileError(getattr(result, "path", "result"), "holds states that are not finite (the plan "
                                                                   "diverged): there is no motion to draw")

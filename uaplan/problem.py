@@ -16,11 +16,12 @@ import numpy.typing as npt
 from .bases import ControlBasis
 from .constraints import Constraint
 from .control_system import ControlSystem
-from .costs import RunningCost, StateSquared
+from .costs import Duration, RunningCost, StateSquared
 from .end_point_map import EndPointMap
 from . import limits, validation
 from .errors import ProblemError, shorten
 from .goals import Goal, StateGoal
+from .horizon import FreeHorizon
 from .integrators import INTEGRATORS
 from .kernel import KERNELS, compiled_available
 from .objective import Objective
@@ -127,6 +128,11 @@ class Problem:
         objective: What to minimize once the goal is reached inside the bounds: an
             :class:`~uaplan.objective.Objective`, a running cost or a list of them (default
             none: the first plan found, the paper's method).
+        free_horizon: A :class:`~uaplan.horizon.FreeHorizon`: T becomes an unknown in
+            [min, max], started at its ``initial`` (default the basis' horizon), the basis
+            scaled with T (default none: T is the basis' horizon).
+        origin: The free-horizon problem this one is the planned horizon of
+            (:meth:`at_horizon`; it shares its fingerprint).
     """
 
     robot: Robot
@@ -138,6 +144,8 @@ class Problem:
     settings: SolverSettings = field(default_factory=SolverSettings)
     regularizer: RunningCost = field(default_factory=StateSquared)
     objective: Objective | None = None  # (a running cost or a list of them is wrapped in one)
+    free_horizon: FreeHorizon | None = None
+    origin: "Problem | None" = field(default=None, repr=False, compare=False)
 
     def __post_init__(self):
         if not isinstance(self.robot, Robot):
@@ -195,6 +203,18 @@ class Problem:
             reason = self.objective.check(n, self.robot.m)
             if reason is not None:
                 raise ProblemError.of("objective", self.objective, reason)
+        if self.objective is not None and self.free_horizon is None and self.origin is None and \
+                any(isinstance(cost, Duration) for cost in self.objective.costs):
+            raise ProblemError.of("objective", self.objective, "a Duration needs a free horizon (free_horizon="
+                                  "FreeHorizon(min, max)): with a fixed horizon it is a constant")
+        if self.free_horizon is not None:
+            if not isinstance(self.free_horizon, FreeHorizon):
+                raise ProblemError.of("free_horizon", self.free_horizon,
+                                      "must be a FreeHorizon(min, max, initial) or None")
+            if not self.free_horizon.contains(self.initial_horizon):
+                raise ProblemError.of("horizon", self.initial_horizon,
+                                      f"the horizon the iteration starts from must be inside the free horizon's "
+                                      f"[{self.free_horizon.min:g}, {self.free_horizon.max:g}] s")
         s = self.basis.parameter_size(self.robot.m)
         if s > limits.PARAMETERS:
             raise ProblemError.of("basis", self.basis, f"gives {s} control parameters, more than the limit of "
@@ -259,9 +279,13 @@ class Problem:
 
     def fingerprint(self) -> str:
         """A SHA-256 of what the problem is - the robot's model (joints, passive mask, placements,
-        inertias, friction, gravity), start, goal, basis and horizon, bounds - but not the solver
-        settings or lambda0: a result file records it, and ``uaplan plot`` and ``play`` refuse a
-        result whose fingerprint is not their task's."""
+        inertias, friction, gravity), start, goal, basis and horizon (a free horizon's range),
+        bounds - but not the solver settings, lambda0 or the horizon a free one starts from: a
+        result file records it, and ``uaplan plot`` and ``play`` refuse a result whose
+        fingerprint is not their task's.  A planned horizon (:meth:`at_horizon`) has its free
+        problem's."""
+        if self.origin is not None:
+            return self.origin.fingerprint()
         import hashlib
 
         digest = hashlib.sha256()
@@ -283,7 +307,10 @@ class Problem:
             axis = getattr(model.joints[j].extract(), "axis", None)  # the *Unaligned joints
             if axis is not None:
                 add(axis)
-        add(self.robot.gravity, self.start, repr(self.target), repr(self.basis))
+        basis = self.basis if self.free_horizon is None else self.basis.with_horizon(1.0)
+        add(self.robot.gravity, self.start, repr(self.target), repr(basis))
+        if self.free_horizon is not None:
+            add("free horizon", [self.free_horizon.min, self.free_horizon.max])
         if self.target.nominal_state() is not None:
             add(self.target.nominal_state())
         for b in self.bounds:
@@ -292,8 +319,48 @@ class Problem:
 
     @property
     def horizon(self) -> float:
-        """Time horizon T [s]."""
+        """Time horizon T [s] (of a free horizon: the basis' reference horizon)."""
         return self.basis.horizon
+
+    @property
+    def initial_horizon(self) -> float:
+        """The horizon the iteration starts from [s]: a free horizon's ``initial``, else T."""
+        fh = self.free_horizon
+        return self.basis.horizon if fh is None or fh.initial is None else fh.initial
+
+    @property
+    def plan_size(self) -> int:
+        """The plan's unknowns: lambda, and T after it with a free horizon."""
+        return self.parameter_size + (self.free_horizon is not None)
+
+    @property
+    def initial_plan(self) -> np.ndarray:
+        """lambda0, and with a free horizon the horizon to start from after it."""
+        if self.free_horizon is None:
+            return np.array(self.initial, dtype=float)
+        return np.append(np.asarray(self.initial, float), self.initial_horizon)
+
+    def split_plan(self, plan: np.ndarray) -> tuple[np.ndarray, float]:
+        """(lambda, T) of a plan vector (T the fixed horizon when it is not free)."""
+        plan = np.asarray(plan, float)
+        s = self.parameter_size
+        return plan[:s], (float(plan[s]) if self.free_horizon is not None else self.horizon)
+
+    def at_horizon(self, horizon: float) -> "Problem":
+        """The problem with T fixed at ``horizon`` (the basis scaled to it; the fingerprint
+        stays this one's), as the dense re-simulation, the plots and the playback need it; a
+        fixed-horizon problem is itself."""
+        if self.free_horizon is None:
+            return self
+        return replace(self, basis=self.basis.with_horizon(float(horizon)), free_horizon=None,
+                       initial=self.initial, origin=self.origin or self)
+
+    def starting_from(self, lam: np.ndarray, horizon: float | None = None) -> "Problem":
+        """The same problem started from ``lam`` (and a free horizon from ``horizon``)."""
+        fh = self.free_horizon
+        if fh is None or horizon is None:
+            return replace(self, initial=lam)
+        return replace(self, initial=lam, free_horizon=replace(fh, initial=fh.clip(horizon)))
 
     @property
     def costs(self) -> tuple[RunningCost, ...]:

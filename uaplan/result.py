@@ -195,6 +195,10 @@ class PlanResult:
             f"error norm (planner): {self.error_norms[-1]:.3e}" if self.error_norms.size else "error norm: n/a",
             f"terminal error (dense re-simulation): {v.terminal_error:.3e}",
         ]
+        origin = getattr(self.problem, "origin", None)
+        if origin is not None and origin.free_horizon is not None:
+            lines.append(f"planned horizon: {self.horizon:.6g} s ({origin.free_horizon.describe()}, from "
+                         f"{origin.initial_horizon:g} s)")
         if self.problem is not None and self.problem.objective is not None:
             lines.append(f"objective {self.problem.objective.describe()}: {self.cost:.6g}, optimality "
                          f"{self.optimality:.2e} (lambda0's motion: {self.costs[0]:.6g})")

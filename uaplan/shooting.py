@@ -12,6 +12,9 @@ the segments' sensitivities d x_i / d(s_(i-1), lambda).  Started on the straight
 start to the goal state, the nodes let the iteration move the middle of the motion directly
 instead of through the whole horizon: on the paper's PR-bar swing-up, 7 iterations instead of 59.
 At a solution the defects vanish and lambda alone is a plan; S = 1 is the paper's single shooting.
+With a free horizon (:mod:`uaplan.horizon`) T is an unknown right after lambda,
+z = (lambda, T, s_1, ..., s_(S-1)): the nodes sit at fixed fractions of T, and every segment's
+sensitivities end with d/dT.
 """
 
 from __future__ import annotations
@@ -78,20 +81,21 @@ class ShootingMap:
         steps = max(1, math.ceil(settings.steps / self.segments))
         self.maps = [problem.end_point_map(steps, a, b) for a, b in zip(self.edges[:-1], self.edges[1:])]
         self.n = problem.robot.state_dim
-        self.parameter_size = problem.parameter_size
+        #: Length of the plan's part of z: lambda, and T with a free horizon.
+        self.parameter_size = problem.plan_size
         self.size = self.parameter_size + self.n * (self.segments - 1)
 
     def split(self, z: np.ndarray) -> tuple[np.ndarray, list[np.ndarray]]:
-        """(lambda, [s_0 = x0, s_1, ..., s_(S-1)]) from z."""
+        """(the plan: lambda (and T), [s_0 = x0, s_1, ..., s_(S-1)]) from z."""
         s, n = self.parameter_size, self.n
         nodes = [np.asarray(self.problem.start, float)]
         nodes += [z[s + i * n: s + (i + 1) * n] for i in range(self.segments - 1)]
         return z[:s], nodes
 
     def initial_point(self, lam: np.ndarray, trajectory: Trajectory | None) -> np.ndarray:
-        """z0: lambda0 with the nodes on the straight line from the start to the goal state, or
-        (for a goal that is not a state) where lambda0's own motion ``trajectory`` passes (only
-        then is it needed)."""
+        """z0: the plan lambda0 (and T0) with the nodes on the straight line from the start to the
+        goal state, or (for a goal that is not a state) where lambda0's own motion ``trajectory``
+        passes (only then is it needed)."""
         start = np.asarray(self.problem.start, float)
         fractions = self.edges[1:-1] / self.problem.horizon
         goal = self.problem.target.nominal_state()
@@ -100,8 +104,8 @@ class ShootingMap:
         else:
             if trajectory is None:
                 raise ValueError("a goal that is not a state needs lambda0's trajectory to place the nodes")
-            nodes = [np.array([np.interp(t, trajectory.t, trajectory.x[:, j]) for j in range(self.n)])
-                     for t in self.edges[1:-1]]
+            nodes = [np.array([np.interp(f * trajectory.t[-1], trajectory.t, trajectory.x[:, j])
+                               for j in range(self.n)]) for f in fractions]
         return np.concatenate([np.asarray(lam, float)] + nodes)
 
     def condensed_jacobian(self, evaluation: ShootingEvaluation) -> np.ndarray:
@@ -124,9 +128,11 @@ class ShootingMap:
         z = np.asarray(z, float)
         if z.shape != (self.size,):
             raise ValueError(f"z must have length {self.size}, got shape {z.shape}")
-        lam, nodes = self.split(z)
+        plan, nodes = self.split(z)
+        lam, horizon = self.problem.split_plan(plan)
+        free = None if self.problem.free_horizon is None else horizon
         s, n, S = self.parameter_size, self.n, self.segments
-        parts = [m(lam, jacobian=jacobian, x0=x0, state_sensitivity=jacobian and i > 0)
+        parts = [m(lam, jacobian=jacobian, x0=x0, state_sensitivity=jacobian and i > 0, horizon=free)
                  for i, (m, x0) in enumerate(zip(self.maps, nodes))]
         defects = np.concatenate([parts[i].final_state - nodes[i + 1] for i in range(S - 1)]) if S > 1 else np.zeros(0)
         joined = parts[0] if S == 1 else Trajectory(  # single shooting: the one segment is the motion
@@ -146,7 +152,7 @@ class ShootingMap:
                 rows[block, :s] = part.jacobian
                 dpen[:s] += part.penalty_gradient
                 dcost[:, :s] += part.cost_gradients
-            else:  # columns d/ds_i first, then d/dlambda
+            else:  # columns d/ds_i first, then d/dlambda (and d/dT)
                 node = slice(s + (i - 1) * n, s + i * n)
                 rows[block, node] = part.jacobian[:, :n]
                 rows[block, :s] = part.jacobian[:, n:]

@@ -24,6 +24,7 @@ from .errors import FILE, MISSING, ModelError, ProblemError, TaskError, shorten,
 from .goals import FrameGoal
 from .integrators import INTEGRATORS
 from .kernel import KERNELS
+from .horizon import FreeHorizon
 from .objective import TERMS, Objective
 from .problem import Problem, SolverSettings
 from .robot import EXAMPLE_ROBOT_DATA_PREFIX, Robot, load_model
@@ -279,10 +280,7 @@ def task_from_mapping(data: Any, base_dir: str = ".", path: str | None = None) -
 
     robot = _load_robot(urdf, passive, friction, gravity)
 
-    horizon = _positive(_required(data, "horizon", "horizon"), "horizon")
-    low, high = limits.HORIZON
-    if not low <= horizon <= high:
-        raise TaskError("horizon", data["horizon"], f"must be in [{low:g}, {high:g}] s")
+    horizon, free_horizon = _horizon(_required(data, "horizon", "horizon"))
 
     start = _state(robot, _required(data, "start", "start"), "start")
     goal = _goal(robot, _required(data, "goal", "goal"))
@@ -290,9 +288,10 @@ def task_from_mapping(data: Any, base_dir: str = ".", path: str | None = None) -
     settings = _settings(data.get("solver"))
     bounds, origins = _bounds(robot, data.get("bounds"))
     basis, initial = _control(robot, _required(data, "control", "control"), horizon)
-    objective = _objective(robot, data.get("objective"))
+    objective = _objective(robot, data.get("objective"), free_horizon is not None)
     try:
-        problem = Problem(robot, start, goal, basis, bounds, initial, settings, objective=objective)
+        problem = Problem(robot, start, goal, basis, bounds, initial, settings, objective=objective,
+                          free_horizon=free_horizon)
     except ProblemError as e:
         raise _problem_task_error(e, origins, passive) from e
     return Task(problem, path, urdf)
@@ -522,14 +521,45 @@ def _control(robot: Robot, spec: Any, horizon: float) -> tuple[ControlBasis, np.
     return basis, initial
 
 
+#: The keys of a free horizon.
+HORIZON_KEYS = ("min", "max", "initial")
+
+
+def _horizon(spec: Any) -> tuple[float, FreeHorizon | None]:
+    """``horizon``: a number of seconds, or a free horizon ``{min, max, initial}`` (initial
+    defaults to the middle of [min, max]); (the horizon the basis is built on, the free horizon)."""
+    low, high = limits.HORIZON
+    if not isinstance(spec, Mapping):
+        horizon = _positive(spec, "horizon")
+        if not low <= horizon <= high:
+            raise TaskError("horizon", spec, f"must be in [{low:g}, {high:g}] s")
+        return horizon, None
+    spec = _mapping(spec, "horizon", HORIZON_KEYS)
+    values = {}
+    for name in HORIZON_KEYS[:2]:
+        value = parse_number(_required(spec, name, f"horizon.{name}"), f"horizon.{name}")
+        if not low <= value <= high:
+            raise TaskError(f"horizon.{name}", spec[name], f"must be in [{low:g}, {high:g}] s")
+        values[name] = value
+    if not values["min"] < values["max"]:
+        raise TaskError("horizon.max", spec["max"], f"must exceed horizon.min = {values['min']:g}")
+    initial = 0.5 * (values["min"] + values["max"])
+    if "initial" in spec:
+        initial = parse_number(spec["initial"], "horizon.initial")
+        if not values["min"] <= initial <= values["max"]:
+            raise TaskError("horizon.initial", spec["initial"],
+                            f"must be inside [horizon.min, horizon.max] = [{values['min']:g}, {values['max']:g}] s")
+    return initial, FreeHorizon(values["min"], values["max"], initial)
+
+
 #: The keys of an objective term given as a mapping.
 OBJECTIVE_TERM_KEYS = ("weight", "weights")
 
 
-def _objective(robot: Robot, spec: Any) -> Objective | None:
+def _objective(robot: Robot, spec: Any, free: bool = False) -> Objective | None:
     """``objective``: none (the default), a term's name, or a mapping of terms to weights or to
     ``{weight, weights: {joint: w}}``, e.g. ``{control_effort: 1, torque_effort: 0.1}``."""
-    names = (*TERMS, "duration", "none")
+    names = (*TERMS, "none")
     if spec is None or spec == "none":
         return None
     if isinstance(spec, str):
@@ -537,9 +567,9 @@ def _objective(robot: Robot, spec: Any) -> Objective | None:
     spec = _mapping(spec, "objective", names[:-1])
     if not spec:
         raise TaskError("objective", dict(spec), "names no term (terms: " + ", ".join(TERMS) + "; or none)")
-    if "duration" in spec:
-        raise TaskError("objective.duration", spec["duration"], "needs a free horizon (horizon: {min, max, "
-                        "initial}), which this uaplan does not plan yet: minimize control_effort or torque_effort")
+    if "duration" in spec and not free:
+        raise TaskError("objective.duration", spec["duration"], "needs a free horizon (horizon: {min: ..., "
+                        "max: ..., initial: ...}): with a fixed horizon the duration is a constant")
     terms = []
     for name, value in spec.items():
         key = f"objective.{name}"
@@ -548,6 +578,8 @@ def _objective(robot: Robot, spec: Any) -> Objective | None:
             value = _mapping(value, key, OBJECTIVE_TERM_KEYS)
             weight = value.get("weight", 1.0)
             if "weights" in value:
+                if name == "duration":
+                    raise TaskError(f"{key}.weights", value["weights"], "a duration has no per-joint weights")
                 weights = {joint: parse_number(w, f"{key}.weights.{joint}")
                            for joint, w in _mapping(value["weights"], f"{key}.weights").items()}
         weight = parse_number(weight, f"{key}.weight" if isinstance(spec[name], Mapping) else key)
@@ -555,7 +587,7 @@ def _objective(robot: Robot, spec: Any) -> Objective | None:
             raise TaskError(f"{key}.weight" if isinstance(spec[name], Mapping) else key, weight,
                             f"must be a number in (0, {limits.WEIGHT:g}]")
         try:
-            cost = TERMS[name]() if weights is None else TERMS[name].by_joint(robot, weights)
+            cost = TERMS[name]() if weights is None else TERMS[name].by_joint(robot, weights)  # type: ignore[attr-defined]
         except ProblemError as e:
             raise TaskError(f"{key}.{e.argument}", e.value, e.reason) from None
         terms.append((weight, cost))

@@ -53,6 +53,11 @@ class ControlBasis(abc.ABC):
         scipy)."""
         return None
 
+    def with_horizon(self, horizon: float) -> "ControlBasis":
+        """The same basis on [0, horizon]: phi_new(t) = phi(t T / horizon) (every member is
+        defined through t / T, so this is the time scaling of a free horizon)."""
+        return type(self)(getattr(self, self.size_key), horizon)  # type: ignore[call-arg]
+
     def parameter_size(self, controls: int) -> int:
         """Length s of lambda for ``controls`` control channels."""
         return controls * self.n_functions
