@@ -186,6 +186,100 @@ def torque_case(repeats: int) -> None:
     print(f"{'':18s} uaplan / ipopt cost: {ours[-1][1] / ipopt_cost:.4f}")
 
 
+def _pr_torque(x, u):
+    """tau of the feedback law (3) for the PR-bar of urdf/pr.urdf (cart m1 = 3, point mass m2 = 0.1
+    at l2 = 0.2, no friction): (m1 + m2) u - m2 l2 (sin q2 ddq2 + cos q2 dq2^2), ddq2 of Sec. 4.1."""
+    import casadi as ca
+
+    g, m1, m2, l2 = 9.81, 3.0, 0.1, 0.2
+    ddq2 = -g / l2 * ca.cos(x[2]) + ca.sin(x[2]) / l2 * u
+    return (m1 + m2) * u - m2 * l2 * (ca.sin(x[2]) * ddq2 + ca.cos(x[2]) * x[3] ** 2), ca.vertcat(x[1], u, x[3], ddq2)
+
+
+def run_ipopt_time_optimal(problem):
+    """Minimum T over (lambda, T) with IPOPT: the same Fourier basis scaled with T (its stage
+    values fixed in sigma = t / T), the same RK4 grid of h = T / steps, the goal as equalities,
+    every bound at every grid point, T in [min, max]; from the task's lambda0 and T0."""
+    import casadi as ca
+
+    started = time.perf_counter()
+    x, u = ca.SX.sym("x", 4), ca.SX.sym("u")
+    tau, rhs = _pr_torque(x, u)
+    law = ca.Function("law", [x, u], [tau])
+    rng = np.random.default_rng(0)
+    for _ in range(5):  # the symbolic torque law against uaplan's Pinocchio one
+        xs, us = rng.normal(size=4), rng.normal(size=1)
+        assert abs(float(law(xs, us[0])) - problem.system.torque(xs, us)[0]) < 1e-9, "torque law"
+    f = ca.Function("f", [x, u], [rhs])
+    scheme, basis, steps = INTEGRATORS["rk4"], problem.basis, problem.settings.steps
+    T0, nf = problem.horizon, basis.n_functions
+    h0 = T0 / steps
+    grid = np.linspace(0.0, T0, steps + 1)
+    phi = basis.values(grid[:-1, None] + h0 * np.asarray(scheme.c)[None, :])  # fixed in sigma
+    lam, T = ca.SX.sym("lam", nf), ca.SX.sym("T")
+    xk, p = ca.SX.sym("x", 4), ca.SX.sym("p", 4 * nf)
+    h = T / steps
+    us = [ca.dot(p[i * nf:(i + 1) * nf], lam) for i in range(4)]
+    k1 = f(xk, us[0])
+    k2 = f(xk + h / 2 * k1, us[1])
+    k3 = f(xk + h / 2 * k2, us[2])
+    k4 = f(xk + h * k3, us[3])
+    step = ca.Function("step", [xk, p, lam, T], [xk + h / 6 * (k1 + 2 * k2 + 2 * k3 + k4)])
+    rows = ca.DM(phi.reshape(steps, -1).T)
+    X = step.mapaccum("roll", steps)(ca.DM(np.asarray(problem.start, float)), rows, ca.repmat(lam, 1, steps),
+                                     ca.repmat(T, 1, steps))
+    X = ca.horzcat(ca.DM(np.asarray(problem.start, float)), X)  # (4, steps + 1) on the grid
+    U = ca.mtimes(ca.DM(basis.values(grid)), lam).T  # (1, steps + 1)
+    constraints = [X[:, -1] - ca.DM(np.asarray(problem.goal, float))]
+    lower, upper = [0.0] * 4, [0.0] * 4
+    for bound in problem.bounds:
+        if bound.kind == "state":
+            values = X[bound.index, :].T
+        elif bound.kind == "control":
+            values = U.T
+        else:
+            values = law.map(steps + 1)(X, U).T
+        constraints.append(values)
+        lower += [bound.lower] * (steps + 1)
+        upper += [bound.upper] * (steps + 1)
+    free = problem.free_horizon
+    solver = ca.nlpsol("solver", "ipopt", {"x": ca.vertcat(lam, T), "f": T, "g": ca.vertcat(*constraints)},
+                       {"ipopt.print_level": 0, "ipopt.sb": "yes", "print_time": False, "ipopt.tol": 1e-10})
+    build = time.perf_counter() - started
+    started = time.perf_counter()
+    solution = solver(x0=problem.initial_plan, lbg=lower, ubg=upper, lbx=[-np.inf] * nf + [free.min],
+                      ubx=[np.inf] * nf + [free.max])
+    elapsed = time.perf_counter() - started
+    z = np.array(solution["x"]).ravel()
+    return elapsed, z[:nf], z[nf], int(solver.stats()["iter_count"]), build, solver.stats()["return_status"]
+
+
+def time_optimal_cases(repeats: int) -> None:
+    """examples/pr_min_time.yaml (|u| <= 40) and pr_min_time_torque.yaml (|tau| <= 20): the
+    shortest horizon, uaplan against IPOPT over the same parameterization."""
+    for name in ("pr_min_time", "pr_min_time_torque"):
+        problem = uaplan.load_task(os.path.join(os.path.dirname(HERE), "examples", f"{name}.yaml")).problem
+        runs = []
+        for _ in range(repeats):
+            started = time.perf_counter()
+            result = uaplan.plan(problem)
+            runs.append((time.perf_counter() - started, result))
+        result = runs[-1][1]
+        ipopt = [run_ipopt_time_optimal(problem) for _ in range(repeats)]
+        elapsed, lam, T, iterations, build, status = ipopt[-1]
+        rows = (("uaplan", result.horizon, result.iterations, statistics.median(r[0] for r in runs), result.problem,
+                 result.lam, f"optimality {result.optimality:.1e}, {result.status.value}"),
+                ("ipopt", T, iterations, statistics.median(r[0] for r in ipopt), problem.at_horizon(T), lam,
+                 f"{status}, graph built in {build:.2f} s"))
+        for tool, horizon, its, median, planned, coefficients, note in rows:
+            check = uaplan.verify(planned, coefficients)
+            margin = min((b.margin for b in check.bounds), default=np.inf)
+            verified = check.success and check.terminal_error < 1e-6 and check.bounds_held
+            print(f"{name:18s} {tool:7s} {'T ' + format(horizon, '.5f'):>10s} {its:5d} {median:10.3f} "
+                  f"{'yes' if verified else 'no':>8s} {check.terminal_error:9.1e} {margin:8.4f}  {note}", flush=True)
+        print(f"{'':18s} uaplan / ipopt T: {result.horizon / T:.4f}")
+
+
 def run_uaplan_problem(problem):
     started = time.perf_counter()
     result = uaplan.plan(problem)
@@ -195,7 +289,7 @@ def run_uaplan_problem(problem):
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--repeats", type=int, default=3)
-    parser.add_argument("--cases", default=",".join(PAPER) + ",rr_min_torque")
+    parser.add_argument("--cases", default=",".join(PAPER) + ",rr_min_torque,pr_min_time")
     args = parser.parse_args()
     chosen = [c for c in CASES if c.name in args.cases.split(",")]
     header = (f"{'case':18s} {'tool':7s} {'cost':>10s} {'iter':>5s} {'median [s]':>10s} {'verified':>8s} "
@@ -219,6 +313,8 @@ def main() -> None:
         print(f"{'':18s} uaplan / ipopt cost: {rows['uaplan'] / rows['ipopt']:.4f}")
     if "rr_min_torque" in args.cases.split(","):
         torque_case(args.repeats)
+    if "pr_min_time" in args.cases.split(","):
+        time_optimal_cases(args.repeats)
 
 
 if __name__ == "__main__":

@@ -99,6 +99,26 @@ def test_mutated_task_files(tmp_path_factory, capsys, path, value):
     run_cli(capsys, tmp_path_factory.mktemp("fuzz"), yaml.safe_dump(mutate(path, value)), ["check", "{task}"])
 
 
+#: A free horizon and a time-optimal objective: their entries are fuzzed on top of BASE.
+FREE = {**BASE, "horizon": {"min": 1.0, "max": 3.0, "initial": 2.0},
+        "objective": {"duration": 1.0, "control_effort": {"weight": 0.1}}}
+FREE_PATHS = [p for p in paths(FREE) if p and p[0] in ("horizon", "objective")]
+
+
+@settings(max_examples=60, derandomize=True, deadline=None, suppress_health_check=list(HealthCheck))
+@given(path=st.sampled_from(FREE_PATHS), value=st.sampled_from(HOSTILE))
+def test_mutated_free_horizon_task_files(tmp_path_factory, capsys, path, value):
+    data = copy.deepcopy(FREE)
+    node = data
+    for k in path[:-1]:
+        node = node[k]
+    node[path[-1]] = value
+    argv = ["solve", "{task}", "-o", "{dir}/r.npz", "--quiet"]
+    code, before, after = run_cli(capsys, tmp_path_factory.mktemp("fuzz"), yaml.safe_dump(data), argv, limit=60.0)
+    if code in (0, 1):
+        assert after == sorted(before + ["r.npz"])
+
+
 @settings(max_examples=40, derandomize=True, deadline=None, suppress_health_check=list(HealthCheck))
 @given(path=st.sampled_from(PATHS), value=st.sampled_from(HOSTILE))
 def test_mutated_task_files_through_solve(tmp_path_factory, capsys, path, value):

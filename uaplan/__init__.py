@@ -17,7 +17,7 @@ __version__ = "0.1.0"
 from .bases import BSplineBasis, ControlBasis, FourierBasis, LegendreBasis
 from .constraints import Bound, Constraint, ControlBound, StateBound, TorqueBound
 from .control_system import ControlSystem
-from .costs import ControlEffort, RunningCost, StateSquared, TorqueEffort
+from .costs import ControlEffort, Duration, RunningCost, StateSquared, TorqueEffort
 from .end_point_map import EndPointMap, Trajectory
 from .errors import (ControllabilityError, ModelError, OutputError, ProblemError, ResultFileError, TaskError,
                      UaplanError)
@@ -26,6 +26,7 @@ from .restarts import plan
 from .problem import Problem, SolverSettings
 from .playback import export_html, play
 from .goals import FrameGoal, Goal, StateGoal
+from .horizon import FreeHorizon
 from .objective import Objective
 from .penalty import Penalty, smooth_plus
 from .plots import plot_result
@@ -44,9 +45,11 @@ __all__ = [
     "ControlEffort",
     "ControlSystem",
     "ControllabilityError",
+    "Duration",
     "EndPointMap",
     "FourierBasis",
     "FrameGoal",
+    "FreeHorizon",
     "Goal",
     "ImbalancedJacobianPlanner",
     "Iteration",

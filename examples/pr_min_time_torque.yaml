@@ -1,0 +1,24 @@
+# A time-optimal PR-bar swing-up (the paper's Sec. 4.1, eps = 0, |x1| < 0.6) under a
+# force bound |tau| <= 20 N on the cart: the horizon is free in [0.3, 3] s, started at 1 s, the
+# Fourier basis scaled with it, and the objective is T itself. The iteration (19) first finds a
+# plan (at T = 1.78), then the SQP among the plans shortens it to T = 1.428 s, where the
+# force bound holds it back. CasADi + IPOPT over the same basis, grid and bound: see
+# benchmarks/README.md.
+robot:
+  urdf: ../urdf/pr.urdf
+  passive: [pendulum]
+  friction: {pendulum: 0}
+horizon: {min: 0.3, max: 3.0, initial: 1.0}
+start: {cart: [0, 0], pendulum: [-pi/2, 0]}
+goal:  {cart: [0, 0], pendulum: [pi/2, 0]}
+bounds:
+  - {joint: cart, quantity: position, lower: -0.6, upper: 0.6}
+  - {joint: cart, quantity: torque, lower: -20, upper: 20}
+control:
+  basis: fourier
+  harmonics: 4
+  initial: [1, 0, 0, 0, 0, 0, 0, 0, 0]
+objective: duration
+solver:
+  gamma: 0.15
+  steps: 300
