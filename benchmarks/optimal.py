@@ -254,11 +254,15 @@ def run_ipopt_time_optimal(problem):
     return elapsed, z[:nf], z[nf], int(solver.stats()["iter_count"]), build, solver.stats()["return_status"]
 
 
-def time_optimal_cases(repeats: int) -> None:
+def time_optimal_cases(repeats: int, steps: int | None = None) -> None:
     """examples/pr_min_time.yaml (|u| <= 40) and pr_min_time_torque.yaml (|tau| <= 20): the
-    shortest horizon, uaplan against IPOPT over the same parameterization."""
+    shortest horizon, uaplan against IPOPT over the same parameterization (the task's grid, or
+    ``steps`` RK4 steps)."""
     for name in ("pr_min_time", "pr_min_time_torque"):
         problem = uaplan.load_task(os.path.join(os.path.dirname(HERE), "examples", f"{name}.yaml")).problem
+        if steps is not None:
+            problem = problem.with_settings(steps=steps)
+        print(f"{name}: {problem.settings.steps} RK4 steps", flush=True)
         runs = []
         for _ in range(repeats):
             started = time.perf_counter()
@@ -289,6 +293,8 @@ def run_uaplan_problem(problem):
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--repeats", type=int, default=3)
+    parser.add_argument("--steps", type=int, default=None, help="the time-optimal cases' RK4 steps (default: "
+                                                                   "the task's 300)")
     parser.add_argument("--cases", default=",".join(PAPER) + ",rr_min_torque,pr_min_time")
     args = parser.parse_args()
     chosen = [c for c in CASES if c.name in args.cases.split(",")]
@@ -314,7 +320,7 @@ def main() -> None:
     if "rr_min_torque" in args.cases.split(","):
         torque_case(args.repeats)
     if "pr_min_time" in args.cases.split(","):
-        time_optimal_cases(args.repeats)
+        time_optimal_cases(args.repeats, args.steps)
 
 
 if __name__ == "__main__":

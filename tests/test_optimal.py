@@ -34,6 +34,16 @@ class DoubleIntegrator:
         return self.dynamics(x, u), self.A, self.B
 
 
+def _direction(J, e, z, free_horizon, column):
+    """The planner's Gauss-Newton direction: least norm, T held in its bounds."""
+    from uaplan.horizon import project
+
+    solve = lambda A, b: np.linalg.lstsq(A, b, rcond=None)[0]  # noqa: E731
+    if free_horizon is None or z is None:
+        return solve(J, -e)
+    return project(J, -e, column, float(z[column]), free_horizon, solve)
+
+
 def _stand_in_planner(goal, steps=1000, harmonics=3, T=1.0, objective=None, free_horizon=None):
     """The optimality phase's view of a planner, built from the stand-in system: its problem
     (objective, goal rows, no bounds), its settings and its single-shooting map (with a free
@@ -58,7 +68,7 @@ def _stand_in_planner(goal, steps=1000, harmonics=3, T=1.0, objective=None, free
     history = []
     planner = SimpleNamespace(problem=problem, settings=settings, end_point_map=epm, penalty_goal=0.5e-10,
                               error=lambda ev: ev.final_state - goal, jacobian=lambda ev: ev.jacobian,
-                              direction=lambda J, e, z=None: np.linalg.lstsq(J, -e, rcond=None)[0])
+                              direction=lambda J, e, z=None: _direction(J, e, z, free_horizon, s))
     planner.record = lambda ev, alpha, trials, phase, h, optimality=np.nan: h.append(alpha) and False
     return planner, basis, history
 
@@ -111,6 +121,27 @@ def test_effort_plus_weighted_duration_with_a_free_horizon_has_its_closed_form_h
     assert z[-1] == pytest.approx(T_star, rel=1e-7)
     assert planner.problem.objective.value(evaluation.costs[1:]) == pytest.approx(E1 * D ** 2 / T_star ** 3
                                                                                 + w * T_star, rel=1e-9)
+
+
+def test_effort_alone_with_a_free_horizon_ends_on_its_longest_horizon():
+    """The least-norm effort E1 D^2 / T^3 falls with T, so with T free in [0.5, 2] the optimum
+    is on the bound T = 2, held there by the bound row, optimal with it (relative projected
+    gradient ~ 0 with the row), at the closed-form effort."""
+    from uaplan.horizon import FreeHorizon
+
+    goal = np.array([1.0, 0.0])
+    planner, basis, history = _stand_in_planner(goal, free_horizon=FreeHorizon(0.5, 2.0))
+    nodes, weights = np.polynomial.legendre.leggauss(200)
+    t = 0.5 * (nodes + 1.0)
+    phi = basis.with_horizon(1.0).values(t)
+    G = phi.T @ (0.5 * weights[:, None] * phi)
+    M = np.vstack((((1.0 - t) * 0.5 * weights) @ phi, (0.5 * weights) @ phi))
+    least = np.linalg.solve(G, M.T @ np.linalg.solve(M @ np.linalg.solve(G, M.T), goal))
+    z0 = np.append(least, 1.0)
+    status, z, evaluation, optimality = optimize(planner, z0, planner.end_point_map(z0, jacobian=True), history, 60)
+    assert status is Status.CONVERGED and optimality <= 1e-9
+    assert z[-1] == 2.0
+    assert evaluation.costs[1] == pytest.approx(least @ G @ least / 8.0, rel=1e-9)
 
 
 def test_the_effort_gram_is_the_exact_hessian_of_the_discrete_integral(rng):

@@ -111,10 +111,12 @@ class Progress:
     Args:
         stream: Where to write (default standard output).
         restarts: The initial guesses the run may try, for "initial guess k of K".
+        free_horizon: Whether the horizon is free (each line then shows the iterate's T).
     """
 
-    def __init__(self, stream=None, restarts: int = 1):
+    def __init__(self, stream=None, restarts: int = 1, free_horizon: bool = False):
         self.stream = stream or sys.stdout
+        self.free_horizon = free_horizon
         self.live = hasattr(self.stream, "isatty") and self.stream.isatty()
         self.restarts = restarts
         self._open = False  # a live line waits for its newline
@@ -138,6 +140,8 @@ class Progress:
             f"iter {it.iteration:4d}  |e| {it.error_norm:.3e}  end-point {it.end_point_error:.3e}  "
             f"penalty {it.penalty:.2e}{margin}  step {it.step:.3g}"
         )
+        if self.free_horizon:
+            line += f"  T {it.horizon:.6g}"
         if not math.isnan(it.cost):
             line += f"  cost {it.cost:.6g}" + ("" if math.isnan(it.optimality) else f"  optimality {it.optimality:.1e}")
         if self.live:
@@ -266,7 +270,7 @@ def solve_command(args: argparse.Namespace) -> int:
     progress = None
     if not args.quiet:
         print(describe(task), flush=True)
-        progress = Progress(restarts=args.restarts)
+        progress = Progress(restarts=args.restarts, free_horizon=problem.free_horizon is not None)
     result = plan(problem, callback=progress, restarts=args.restarts, seed=args.seed)
     if progress is not None:
         progress.close()

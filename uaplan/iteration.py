@@ -28,6 +28,7 @@ class Iteration(NamedTuple):
         cost: The objective's value (NaN without an objective).
         optimality: The objective's relative projected gradient, in the ``optimization`` phase
             (:mod:`uaplan.optimality`; NaN before it).
+        horizon: The horizon T of this iterate [s] (a free horizon's changes).
 
     The callback that receives it can end the run: returning True or raising ``StopIteration``
     stops the planner with status ``STOPPED`` (the result holds the last iterate, re-simulated).
@@ -47,3 +48,4 @@ class Iteration(NamedTuple):
     steps: int = 0
     cost: float = math.nan
     optimality: float = math.nan
+    horizon: float = math.nan

@@ -17,7 +17,8 @@ its target): it enters the step only where the step would raise the penalty abov
 when its multiplier says the objective pulls away from the bound.  Every trial is brought back
 onto the plans by the iteration's own Gauss-Newton steps before its objective is compared
 (Armijo on J + nu^T c, which takes out the first-order effect of what the restoration leaves of
-c; halving the step), so the iterates stay plans.  The phase stops at first-order
+c; halving the step, the first trial at twice the last step accepted), so the iterates stay
+plans.  The phase stops at first-order
 optimality: the relative projected gradient
 
     optimality = ||g + A^T nu|| / ||g||,   nu the least-squares multipliers,
@@ -48,6 +49,11 @@ RESTORE_AIM = 0.1
 RESTORE_STEPS = 4
 #: Singular values below this fraction of the largest are discarded in the multiplier estimate.
 RCOND = 1e-13
+#: An iteration's first trial is at this multiple of the last accepted step factor (at most 1):
+#: where the line search keeps halving (a time-optimal plan, whose bound's penalty row is far
+#: from linear) it does not start again from 1 every time (half the time on
+#: examples/pr_min_time*.yaml, the same iterations and optima elsewhere).
+WARM = 2.0
 
 
 class Model(NamedTuple):
@@ -98,7 +104,7 @@ def _kkt(H: np.ndarray, g: np.ndarray, A: np.ndarray, c: np.ndarray) -> tuple[np
 
 def step(H: np.ndarray, m: Model, horizon=None) -> tuple[np.ndarray, np.ndarray, bool, tuple | None]:
     """The quadratic program's step d, the multipliers, whether the penalty row is in it, and the
-    free horizon's bound row (column, T - bound) where the step would take T across a bound
+    free horizon's bound row (column, T - bound, bound) where the step would take T across a bound
     (``horizon``: (column, T, :class:`~uaplan.horizon.FreeHorizon`), None for a fixed horizon)."""
     d, nu = _kkt(H, m.g, m.A, m.c)
     with_penalty = False
@@ -113,7 +119,7 @@ def step(H: np.ndarray, m: Model, horizon=None) -> tuple[np.ndarray, np.ndarray,
     if bounds.contains(T + d[column]):
         return d, nu, with_penalty, None
     limit = bounds.max if T + d[column] > bounds.max else bounds.min
-    bound_row = (column, T - limit)
+    bound_row = (column, T - limit, limit)
     c, A = _with_bound(m.rows(with_penalty), bound_row)
     d, nu = _kkt(H, m.g, A, c)
     return d, nu, with_penalty, bound_row
@@ -124,7 +130,7 @@ def _with_bound(rows: tuple[np.ndarray, np.ndarray], bound_row: tuple | None) ->
     c, A = rows
     if bound_row is None:
         return c, A
-    column, gap = bound_row
+    column, gap, _ = bound_row
     e = np.zeros(A.shape[1])
     e[column] = 1.0
     return np.append(c, gap), np.vstack((A, e))
@@ -133,7 +139,7 @@ def _with_bound(rows: tuple[np.ndarray, np.ndarray], bound_row: tuple | None) ->
 def optimality(m: Model, with_penalty: bool, bound_row: tuple | None = None) -> float:
     """||g + A^T nu|| / ||g|| with the least-squares multipliers nu of the rows in force (with a
     free horizon's bound row where T is held on a bound)."""
-    if bound_row is not None and abs(bound_row[1]) > AT_BOUND * max(1.0, abs(bound_row[1])):
+    if bound_row is not None and abs(bound_row[1]) > AT_BOUND * bound_row[2]:
         bound_row = None  # T is not on its bound yet: the row only ends the step there
     _, A = _with_bound(m.rows(with_penalty), bound_row)
     norm = float(np.linalg.norm(m.g))
@@ -224,6 +230,7 @@ def optimize(planner, lam: np.ndarray, evaluation, history: list, budget: int):
     problem = planner.problem
     H = initial_hessian(problem, lam, m)
     column = problem.parameter_size
+    first = 1.0  # the first trial's step factor
     for taken in range(budget + 1):  # the last pass only judges the last step
         horizon = None if problem.free_horizon is None else (column, float(lam[column]), problem.free_horizon)
         d, nu, with_penalty, bound_row = step(H, m, horizon)
@@ -235,7 +242,7 @@ def optimize(planner, lam: np.ndarray, evaluation, history: list, budget: int):
             break
         slope = min(float(m.g @ d), 0.0)
         merit = _lagrangian(m, nu, with_penalty)
-        alpha, trials, found = 1.0, 0, None
+        alpha, trials, found = first, 0, None
         while trials < MAX_TRIALS:
             trials += 1
             back = restore(planner, lam + alpha * d, shooting(lam + alpha * d, jacobian=True))
@@ -249,6 +256,7 @@ def optimize(planner, lam: np.ndarray, evaluation, history: list, budget: int):
         if found is None:
             return (Status.SUBOPTIMAL if norm <= settings.tolerance else Status.STALLED), lam, evaluation, measure
         new_lam, evaluation, new = found
+        first = min(1.0, WARM * alpha)
         (_, rows), (_, new_rows) = m.rows(with_penalty), new.rows(with_penalty)
         if new_rows.shape == rows.shape:
             mu = nu[: rows.shape[0]]  # (a free horizon's bound row is linear: no curvature)

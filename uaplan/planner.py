@@ -254,7 +254,8 @@ class ImbalancedJacobianPlanner:
         end_point_error = float(np.linalg.norm(self.problem.target.error(evaluation.final_state)))
         margin = self._margin(evaluation.trajectory)
         record = Iteration(iteration, norm, end_point_error, evaluation.penalty, alpha, trials, margin, phase,
-                           restart, steps=self.settings.steps, cost=self.cost(evaluation), optimality=optimality)
+                           restart, steps=self.settings.steps, cost=self.cost(evaluation), optimality=optimality,
+                           horizon=float(evaluation.trajectory.t[-1]))
         try:
             return self.callback(record) is True
         except StopIteration:
