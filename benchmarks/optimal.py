@@ -184,6 +184,20 @@ def torque_case(repeats: int) -> None:
           f"{check.success and check.terminal_error < 1e-6 and check.bounds_held}, graph built in {build:.2f} s "
           f"(its own quadrature: {float(solution['f']):.4f})")
     print(f"{'':18s} uaplan / ipopt cost: {ours[-1][1] / ipopt_cost:.4f}")
+    # the same IPOPT started from uaplan's first plan (the objective-free plan of the same task,
+    # where uaplan's optimization phase starts): the same basin for both
+    first = uaplan.plan(uaplan.Problem(problem.robot, problem.start, problem.goal, problem.basis, problem.bounds,
+                                       problem.initial, problem.settings)).lam
+    started = time.perf_counter()
+    solution = solver(x0=first, lbg=lower, ubg=upper)
+    elapsed = time.perf_counter() - started
+    from_plan = np.array(solution["x"]).ravel()
+    check = uaplan.verify(problem, from_plan)
+    cost = problem.end_point_map()(from_plan).costs[1]
+    print(f"rr_min_torque      ipopt  {cost:10.4f} {int(solver.stats()['iter_count']):5d} {elapsed:10.3f}  from "
+          f"uaplan's first plan: {solver.stats()['return_status']}, verified "
+          f"{check.success and check.terminal_error < 1e-6 and check.bounds_held}")
+    print(f"{'':18s} uaplan / ipopt cost (from the first plan): {ours[-1][1] / cost:.4f}")
 
 
 def _pr_torque(x, u):

@@ -192,7 +192,9 @@ def test_penalty_row_is_left_out_far_from_bounds_and_logarithmic_near_them():
 def test_direction_is_finite_for_a_rank_deficient_jacobian():
     J = np.array([[1.0, 2.0, 3.0], [2.0, 4.0, 6.0]])  # J J^T singular
     e = np.array([1.0, 2.0])
-    d = ImbalancedJacobianPlanner.direction(J, e)
+    from uaplan.planner import _least_squares
+
+    d = _least_squares(J, -e)  # the planner's direction without a free horizon
     assert np.all(np.isfinite(d))
     np.testing.assert_allclose(J @ d, -e, atol=1e-12)  # consistent e: solved exactly, minimum norm
     np.testing.assert_allclose(d, -np.linalg.pinv(J) @ e, atol=1e-12)
