@@ -62,3 +62,9 @@ RESULT_FILE_BYTES = 256 << 20
 RESULT_ARRAY_BYTES = 1 << 30
 #: Largest URDF read [bytes].
 URDF_FILE_BYTES = 64 << 20
+
+#: Feedback gains (:mod:`uaplan.tracking`): the control rate [Hz] and the ticks a gains file holds.
+CONTROL_RATE = 100_000.0
+GAIN_SAMPLES = 200_000
+#: Monte-Carlo trials of a closed-loop check (:mod:`uaplan.closed_loop`).
+TRIALS = 10_000
