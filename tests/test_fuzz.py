@@ -99,10 +99,12 @@ def test_mutated_task_files(tmp_path_factory, capsys, path, value):
     run_cli(capsys, tmp_path_factory.mktemp("fuzz"), yaml.safe_dump(mutate(path, value)), ["check", "{task}"])
 
 
-#: A free horizon and a time-optimal objective: their entries are fuzzed on top of BASE.
+#: A free horizon, a time-optimal objective and a tracking section: their entries are fuzzed on
+#: top of BASE.
 FREE = {**BASE, "horizon": {"min": 1.0, "max": 3.0, "initial": 2.0},
-        "objective": {"duration": 1.0, "control_effort": {"weight": 0.1}}}
-FREE_PATHS = [p for p in paths(FREE) if p and p[0] in ("horizon", "objective")]
+        "objective": {"duration": 1.0, "control_effort": {"weight": 0.1}},
+        "tracking": {"state": [10, 10, 10, 10], "control": 0.01, "final": 1000, "rate": 500, "input": "torque"}}
+FREE_PATHS = [p for p in paths(FREE) if p and p[0] in ("horizon", "objective", "tracking")]
 
 
 @settings(max_examples=60, derandomize=True, deadline=None, suppress_health_check=list(HealthCheck))

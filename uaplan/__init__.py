@@ -34,6 +34,8 @@ from .result import PlanResult, SavedResult, Status, load_result
 from .robot import Joint, Robot
 from .task import Task, load_task, task_from_mapping
 from .verification import BoundReport, Verification, verify
+from .tracking import Gains, TrackingWeights, load_gains, tracking_gains
+from .closed_loop import ModelUncertainty, simulate_closed_loop
 
 __all__ = [
     "BSplineBasis",
@@ -50,12 +52,14 @@ __all__ = [
     "FourierBasis",
     "FrameGoal",
     "FreeHorizon",
+    "Gains",
     "Goal",
     "ImbalancedJacobianPlanner",
     "Iteration",
     "Joint",
     "LegendreBasis",
     "ModelError",
+    "ModelUncertainty",
     "Objective",
     "OutputError",
     "Penalty",
@@ -75,17 +79,21 @@ __all__ = [
     "TaskError",
     "TorqueBound",
     "TorqueEffort",
+    "TrackingWeights",
     "Trajectory",
     "UaplanError",
     "Verification",
     "__version__",
     "export_html",
+    "load_gains",
     "load_result",
     "load_task",
     "plan",
+    "simulate_closed_loop",
     "play",
     "plot_result",
     "smooth_plus",
     "task_from_mapping",
+    "tracking_gains",
     "verify",
 ]

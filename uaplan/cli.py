@@ -4,6 +4,8 @@
     uaplan solve TASK.yaml --output result.npz    plan (--plot DIR, --html FILE, --play, --quiet)
     uaplan plot  TASK.yaml result.npz --out DIR   figures of a plan
     uaplan play  TASK.yaml result.npz             meshcat playback (--html motion.html: offline page)
+    uaplan track TASK.yaml result.npz -o gains.npz   feedback gains (--trials N: closed-loop check)
+    uaplan export TASK.yaml result.npz -o plan.csv   samples for other tools (--format csv|json)
 
 Exit status: 0 success; 1 the work ran but did not succeed (``solve``: not converged or not
 verified, the result is still written and marked unsuccessful; ``check``: a problem found);
@@ -78,7 +80,56 @@ def get_argument_parser() -> argparse.ArgumentParser:
     play.add_argument("--loops", type=_count("loops", 1, LOOPS), default=None,
                       help=f"play this many times, at most {LOOPS} (default: until Ctrl-C)")
     play.set_defaults(run=play_command)
+
+    track = sub.add_parser("track", help="feedback gains along a planned motion, and a closed-loop check of them "
+                                         "under model error")
+    track.add_argument("task", help="YAML task file the result was planned for (its tracking: section)")
+    track.add_argument("result", help="result .npz file")
+    track.add_argument("--output", "-o", help="write the gains to this .npz file")
+    track.add_argument("--rate", type=_number("rate", 1.0, limits.CONTROL_RATE), default=None,
+                       help="control rate [Hz] (default: the task's tracking.rate, 1000)")
+    track.add_argument("--input", choices=("torque", "acceleration"), default=None,
+                       help="what the gains act on (default: the task's tracking.input, torque)")
+    track.add_argument("--trials", type=_count("trials", 0, limits.TRIALS), default=0,
+                       help=f"Monte-Carlo trials of the true robot, closed and open loop (default 0, at most "
+                            f"{limits.TRIALS})")
+    track.add_argument("--mass-error", type=_number("mass-error", 0.0, 0.9), default=0.05,
+                       help="each link's mass and inertia off by up to this fraction (default 0.05)")
+    track.add_argument("--friction-error", type=_number("friction-error", 0.0, 0.9), default=0.1,
+                       help="each joint's friction off by up to this fraction (default 0.1)")
+    track.add_argument("--start-error", type=_number("start-error", 0.0, 10.0), default=0.01,
+                       help="each start state entry off by up to this (default 0.01)")
+    track.add_argument("--seed", type=_count("seed", 0, limits.SEED), default=0, help="seed of the trials")
+    track.add_argument("--plot", metavar="DIR", help="write the trials' funnel plot (tracking.png) into DIR")
+    track.set_defaults(run=track_command)
+
+    export = sub.add_parser("export", help="write a planned motion's samples for other tools")
+    export.add_argument("task", help="YAML task file the result was planned for")
+    export.add_argument("result", help="result .npz file")
+    export.add_argument("--output", "-o", required=True, help="the CSV or JSON file to write")
+    export.add_argument("--format", choices=("csv", "json"), default=None,
+                        help="csv or json (default: from the output's extension, else csv)")
+    export.add_argument("--rate", type=_number("rate", 1.0, limits.CONTROL_RATE), default=100.0,
+                        help="samples per second (default 100)")
+    export.add_argument("--gains", metavar="GAINS", help="include the gains of this file (from uaplan track)")
+    export.set_defaults(run=export_command)
     return parser
+
+
+def _number(name: str, low: float, high: float):
+    """An argparse type: a finite number in [low, high]."""
+
+    def parse(text: str) -> float:
+        try:
+            value = float(text)
+        except ValueError:
+            value = math.nan
+        if not (math.isfinite(value) and low <= value <= high):
+            raise argparse.ArgumentTypeError(f"must be a number in [{low:g}, {high:g}], got {shorten(text)}")
+        return value
+
+    parse.__name__ = name
+    return parse
 
 
 #: Most playback loops.
@@ -319,6 +370,67 @@ def play_command(args: argparse.Namespace) -> int:
         print(f"animation written to {export_html(task.problem, result, task.urdf, args.html)}")
     else:
         play(task.problem, result, task.urdf, loops=args.loops)
+    return EXIT_SUCCESS
+
+
+def track_command(args: argparse.Namespace) -> int:
+    task = load_task(args.task)
+    inputs = _inputs(task, args.result)
+    output = None if args.output is None else check_output_file("--output", args.output, inputs)
+    if args.plot is not None:
+        check_output_directory("--plot", args.plot, ("tracking.png",), inputs)
+    result = _load_result_for(task, args.result)
+    from .tracking import tracking_gains
+
+    settings = task.tracking
+    rate = settings.rate if args.rate is None else args.rate
+    kind = settings.input if args.input is None else args.input
+    gains = tracking_gains(task.problem, result, rate=rate, weights=settings.weights, input=kind)
+    w = settings.weights
+    what = "the actuator torques" if kind == "torque" else "the active accelerations"
+    print(f"gains: time-varying LQR on {what} at {rate:g} Hz, {len(gains.t)} ticks "
+          f"(Q {w.state}, R {w.control}, Q_f {w.final})")
+    if output is not None:
+        print(f"gains written to {gains.save(output)}")
+    if args.trials:
+        from .closed_loop import ModelUncertainty, simulate_closed_loop
+
+        error = ModelUncertainty(args.mass_error, args.friction_error, args.start_error)
+        live = sys.stdout.isatty()
+
+        def progress(done: int, total: int) -> None:
+            if live:
+                sys.stdout.write(f"\r\033[Ktrial runs {done}/{total}")
+                sys.stdout.flush()
+            elif done == total or done % max(1, total // 10) == 0:
+                print(f"trial runs {done}/{total}", flush=True)
+
+        trials = simulate_closed_loop(task.problem, result, gains, trials=args.trials, error=error, rate=rate,
+                                      seed=args.seed, progress=progress)
+        if live:
+            print()
+        print(trials.table())
+        if args.plot is not None:
+            from .plots import plot_trials
+
+            print(f"figure written to {plot_trials(task.problem, gains, trials, args.plot)}")
+    return EXIT_SUCCESS
+
+
+def export_command(args: argparse.Namespace) -> int:
+    task = load_task(args.task)
+    inputs = _inputs(task, args.result, *([args.gains] if args.gains else []))
+    output = check_output_file("--output", args.output, inputs)
+    fmt = args.format or ("json" if output.lower().endswith(".json") else "csv")
+    result = _load_result_for(task, args.result)
+    gains = None
+    if args.gains is not None:
+        from .tracking import load_gains
+
+        gains = load_gains(args.gains, task.problem)
+    from .export import write
+
+    print(f"{fmt.upper()} written to {write(task.problem, result, output, fmt, args.rate, gains)}")
     return EXIT_SUCCESS
 
 

@@ -23,7 +23,7 @@ from . import limits, validation
 
 
 @dataclass(frozen=True)
-class ModelError:
+class ModelUncertainty:
     """The spread of the true robot around the model (uniform, each factor drawn on its own)."""
 
     mass: float = 0.05
@@ -84,13 +84,25 @@ class Plant:
         return x
 
 
-def draw(robot, start: np.ndarray, error: ModelError, rng: np.random.Generator) -> tuple[Plant, np.ndarray]:
+def draw(robot, start: np.ndarray, error: ModelUncertainty, rng: np.random.Generator) -> tuple[Plant, np.ndarray]:
     """A true robot and its start state, drawn from ``rng``."""
     nbodies = robot.model.njoints - 1
     masses = 1.0 + error.mass * rng.uniform(-1.0, 1.0, nbodies)
     friction = 1.0 + error.friction * rng.uniform(-1.0, 1.0, robot.nv)
     x0 = np.asarray(start, float) + error.start * rng.uniform(-1.0, 1.0, robot.state_dim)
     return Plant(robot, masses, friction), x0
+
+
+def held_controls(problem, lam: np.ndarray, t: np.ndarray) -> np.ndarray:
+    """The accelerations to hold over each tick [t_k, t_(k+1)]: the plan's u averaged over it
+    (Simpson's rule), the best constant input to second order; the last tick's own u at T."""
+    basis, m = problem.basis, problem.robot.m
+    lam = np.asarray(lam, float)
+    u = basis.controls(lam, t, m)
+    mid = basis.controls(lam, 0.5 * (t[:-1] + t[1:]), m)
+    held = u.copy()
+    held[:-1] = (u[:-1] + 4.0 * mid + u[1:]) / 6.0
+    return held
 
 
 @dataclass(frozen=True)
@@ -117,15 +129,17 @@ def simulate(problem, lam: np.ndarray, horizon: float, plant: Plant, x0: np.ndar
     ticks = int(np.ceil(horizon * rate - 1e-9))
     t = np.minimum(np.arange(ticks + 1) / rate, horizon)
     t[-1] = horizon
-    u_plan = planned.basis.controls(np.asarray(lam, float), t, m)
+    u_plan = held_controls(planned, lam, t)
     X = np.full((ticks + 1, planned.robot.state_dim), np.nan)
     taus = np.full((ticks, m), np.nan)
     x = np.asarray(x0, float)
     X[0] = x
     with np.errstate(all="ignore"):
         for k in range(ticks):
-            u = u_plan[k] if gains is None else gains.control(t[k], x)
-            tau = system.torque(x, u)
+            if gains is not None and gains.input == "torque":
+                tau = gains.control(t[k], x)
+            else:
+                tau = system.torque(x, u_plan[k] if gains is None else gains.control(t[k], x))
             taus[k] = tau
             x = plant.hold(x, tau, t[k + 1] - t[k], substeps)
             if not np.all(np.isfinite(x)) or np.abs(x).max() > 1e6:
@@ -142,7 +156,7 @@ class MonteCarlo:
 
     open_loop: tuple[Trial, ...]
     closed_loop: tuple[Trial, ...]
-    error: ModelError
+    error: ModelUncertainty
     rate: float
     seed: int
 
@@ -172,7 +186,7 @@ class MonteCarlo:
         return "\n".join(lines)
 
 
-def simulate_closed_loop(problem, result, gains, trials: int = 100, error: ModelError | None = None,
+def simulate_closed_loop(problem, result, gains, trials: int = 100, error: ModelUncertainty | None = None,
                          rate: float = 1000.0, seed: int = 0, open_loop: bool = True, substeps: int = 4,
                          progress: Callable[[int, int], object] | None = None) -> MonteCarlo:
     """Monte-Carlo trials of the true robot around a plan, closed loop with ``gains`` (from
@@ -182,7 +196,7 @@ def simulate_closed_loop(problem, result, gains, trials: int = 100, error: Model
     validation.number("rate", rate, 1.0, limits.CONTROL_RATE)
     validation.integer("substeps", substeps, 1, 64)
     validation.integer("seed", seed, 0, 2**32 - 1)
-    error = error or ModelError()
+    error = error or ModelUncertainty()
     horizon = float(result.t[-1])
     robot = problem.robot
     runs: dict[bool, list[Trial]] = {False: [], True: []}

@@ -220,3 +220,35 @@ def plot_result(problem: Problem, result, out_dir: str) -> list[str]:
         plot_path(problem, result, out_dir),
     ]
     return [p for p in paths if p is not None]
+
+
+def plot_trials(problem: Problem, gains, trials, out_dir: str, name: str = "tracking.png") -> str:
+    """The Monte-Carlo trials around the plan, a funnel per state: every closed-loop trial (and
+    the open-loop ones, faint) against the reference, from :func:`uaplan.closed_loop.simulate_closed_loop`."""
+    out_dir = check_output_directory("out_dir", out_dir, (name,))
+    os.makedirs(out_dir, exist_ok=True)
+    plt = _pyplot()
+    labels = problem.robot.state_labels
+    n = len(labels)
+    rows = (n + 1) // 2
+    fig, axes = plt.subplots(rows, 2, figsize=(10, 2.3 * rows), squeeze=False, sharex=True)
+    span = np.ptp(gains.x, axis=0) + 1e-9
+    for i, label in enumerate(labels):
+        ax = axes.flat[i]
+        for trial in trials.open_loop:
+            ax.plot(trial.t, trial.x[:, i], color="C1", alpha=0.15, linewidth=0.7)
+        for trial in trials.closed_loop:
+            ax.plot(trial.t, trial.x[:, i], color="C0", alpha=0.35, linewidth=0.7)
+        ax.plot(gains.t, gains.x[:, i], color="k", linewidth=1.2)
+        low, high = gains.x[:, i].min() - 0.5 * span[i], gains.x[:, i].max() + 0.5 * span[i]
+        ax.set_ylim(low, high)  # an open-loop trial that runs away does not flatten the funnel
+        ax.set_ylabel(label, fontsize=8)
+        ax.grid(alpha=0.3)
+    for ax in axes.flat[n:]:
+        ax.set_visible(False)
+    for ax in axes[-1]:
+        ax.set_xlabel("t [s]")
+    axes.flat[0].set_title(f"plan (black), closed loop (blue, {len(trials.closed_loop)}), open loop (orange, "
+                           f"{len(trials.open_loop)})", fontsize=9)
+    fig.tight_layout()
+    return _save(fig, out_dir, name)

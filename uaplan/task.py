@@ -28,8 +28,11 @@ from .horizon import FreeHorizon
 from .objective import TERMS, Objective
 from .problem import Problem, SolverSettings
 from .robot import EXAMPLE_ROBOT_DATA_PREFIX, Robot, load_model
+from .tracking import INPUTS, TrackingSettings, TrackingWeights
 
-TOP_KEYS = ("robot", "horizon", "start", "goal", "bounds", "control", "objective", "solver")
+TOP_KEYS = ("robot", "horizon", "start", "goal", "bounds", "control", "objective", "solver", "tracking")
+#: The keys of the ``tracking`` section (the feedback gains of uaplan track).
+TRACKING_KEYS = ("state", "control", "final", "rate", "input")
 ROBOT_KEYS = ("urdf", "passive", "friction", "gravity")
 FRAME_GOAL_KEYS = ("frame", "position", "point", "axes", "rest")
 BOUND_KEYS = ("joint", "quantity", "lower", "upper", "urdf_limit")
@@ -167,11 +170,13 @@ class Task:
         problem: The planning problem.
         path: The task file (``None`` when built from a mapping without a file).
         urdf: The URDF as given (path resolved against the task file, or ``example-robot-data:NAME``).
+        tracking: The feedback gains' settings of ``uaplan track`` (the ``tracking`` section).
     """
 
     problem: Problem
     path: str | None
     urdf: str
+    tracking: TrackingSettings = TrackingSettings()
 
 
 def _yaml_loader():
@@ -294,7 +299,39 @@ def task_from_mapping(data: Any, base_dir: str = ".", path: str | None = None) -
                           free_horizon=free_horizon)
     except ProblemError as e:
         raise _problem_task_error(e, origins, passive) from e
-    return Task(problem, path, urdf)
+    return Task(problem, path, urdf, _tracking(robot, data.get("tracking")))
+
+
+def _tracking(robot: Robot, spec: Any) -> TrackingSettings:
+    """``tracking``: the LQR weights (``state``: one number or 2n, ``control``: one or m,
+    ``final``: one or 2n), the control ``rate`` [Hz] and the ``input`` (torque or acceleration)."""
+    if spec is None:
+        return TrackingSettings()
+    spec = _mapping(spec, "tracking", TRACKING_KEYS)
+    values: dict[str, Any] = {}
+    for name, size in (("state", robot.state_dim), ("control", robot.m), ("final", robot.state_dim)):
+        if name not in spec:
+            continue
+        value = spec[name]
+        key = f"tracking.{name}"
+        if isinstance(value, list):
+            if len(value) != size:
+                raise TaskError(key, value, f"must be one number or {size} numbers")
+            values[name] = [parse_number(v, f"{key}[{i}]") for i, v in enumerate(value)]
+        else:
+            values[name] = parse_number(value, key)
+    weights = TrackingWeights(**values)
+    try:
+        weights.matrices(robot.state_dim, robot.m)
+    except ProblemError as e:
+        raise TaskError(e.argument or "tracking", e.value, e.reason) from None
+    rate = 1000.0
+    if "rate" in spec:
+        rate = parse_number(spec["rate"], "tracking.rate")
+        if not 1.0 <= rate <= limits.CONTROL_RATE:
+            raise TaskError("tracking.rate", spec["rate"], f"must be in [1, {limits.CONTROL_RATE:g}] Hz")
+    kind = _name(spec.get("input", INPUTS[0]), "tracking.input", INPUTS)
+    return TrackingSettings(weights, rate, kind)
 
 
 def _problem_task_error(error: ProblemError, origins: list[int], passive: list[str]) -> TaskError:

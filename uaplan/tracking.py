@@ -1,12 +1,18 @@
-"""Feedback along a plan: time-varying LQR gains from the exact linearization of the system (5).
+"""Feedback along a plan: time-varying LQR gains from the exact linearization of the dynamics.
 
 A plan is an open-loop control; around it the passive joints are mostly unstable.  The gains act
-on the input the robot really has after partial feedback linearization: the active accelerations
-u, from which the torque law (3) computes tau at the *measured* state.  Around the plan
-(x_ref(t), u_ref(t)) the system (5) is dx' = A(t) dx + B(t) du with A = d(f + G u)/dx and B = G,
-Pinocchio's exact derivatives (:mod:`uaplan.control_system`).  With the input held between
-control ticks (a rate of 1 kHz by default) the exact discretization of that linearization over
-a tick of length dt is the zero-order hold
+on the actuator torques tau directly (``input: torque``, the default) or on the active
+accelerations u, from which the nominal torque law (3) computes tau at the measured state
+(``input: acceleration``).  Torques are what a robot holds between control ticks, and the
+torque law's output changes with the state within a tick; gains on tau are designed for exactly
+that sampled system, and track best: on the acrobot swing-up with no model error at all, the
+1 kHz hold alone leaves 0.34 at the end with gains on u and 0.0008 with gains on tau, and under
+mass, friction and start errors 2 to 5 times less (benchmarks/README.md).
+
+Around the plan (x_ref(t), tau_ref(t)) the full dynamics x' = (v, ABA(q, v, tau - D v)) are
+linearized by Pinocchio's ABA derivatives (the friction's -M^-1 D added: ABA ignores
+``model.damping``); for u the system (5) by :mod:`uaplan.control_system`.  With the input held
+over a tick of length dt the exact discretization of that linearization is the zero-order hold
 
     [Phi  Gamma]          ( [A  B]      )
     [ 0     I  ]  = expm  ( [0  0] * dt ),
@@ -15,9 +21,10 @@ and the gains come from the discrete Riccati recursion backwards from P_N = Q_f,
 
     K_k = (R + Gamma^T P Gamma)^-1 Gamma^T P Phi,   P <- Q + Phi^T P (Phi - Gamma K_k),
 
-stable where the continuous sweep on the same horizon is stiff.  The law is
-u = u_ref(t) + K(t) (x - x_ref(t)) with K = -K_k (the u = -K x convention negated), interpolated
-linearly between the ticks.
+stable where the continuous sweep on the same horizon is stiff.  The reference input of tick k
+is the plan's input averaged over the tick (Simpson's rule: the best constant input to second
+order).  The law is input = input_ref(t) + K(t) (x - x_ref(t)), K = -K_k (the u = -K x
+convention negated), linear between the ticks.
 """
 
 from __future__ import annotations
@@ -30,8 +37,9 @@ import numpy as np
 from . import limits, validation
 from .errors import ProblemError
 
-#: The state order of the gains: that of the result file, (q_a, dq_a, q_b, dq_b).
-INPUT = "acceleration"
+#: What the gains act on, the default first.
+INPUTS = ("torque", "acceleration")
+INPUT = INPUTS[0]
 
 
 @dataclass(frozen=True)
@@ -40,17 +48,34 @@ class TrackingWeights:
 
     Each is a number (the same for every entry) or one number per entry (2n for the state and the
     final state, m for the control); every entry positive (Q and Q_f may be 0 entry-wise, R not).
+    The defaults weigh the end 1e5 times a tick's state error: of the weights measured on the
+    swing-ups (benchmarks/README.md), they track best; the naive Q = 10, R = 0.01, Q_f = 1000
+    leaves 2 to 3 times the terminal error.
     """
 
     state: float | Sequence[float] = 10.0
-    control: float | Sequence[float] = 0.01
-    final: float | Sequence[float] = 1000.0
+    control: float | Sequence[float] = 0.001
+    final: float | Sequence[float] = 1e6
 
     def matrices(self, n: int, m: int) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
         """(Q, R, Q_f) for a state of length n and m controls."""
         return (np.diag(_entries("tracking.state", self.state, n, 0.0)),
                 np.diag(_entries("tracking.control", self.control, m, validation.TINY)),
                 np.diag(_entries("tracking.final", self.final, n, 0.0)))
+
+
+@dataclass(frozen=True)
+class TrackingSettings:
+    """The task file's ``tracking`` section: the weights, the control rate [Hz] and the input."""
+
+    weights: TrackingWeights = TrackingWeights()
+    rate: float = 1000.0
+    input: str = INPUT
+
+    def __post_init__(self):
+        validation.number("tracking.rate", self.rate, 1.0, limits.CONTROL_RATE)
+        if self.input not in INPUTS:
+            raise ProblemError.of("tracking.input", self.input, f"must be one of {', '.join(INPUTS)}")
 
 
 def _entries(name: str, value, size: int, low: float) -> np.ndarray:
@@ -95,16 +120,17 @@ def riccati(Phi: np.ndarray, Gamma: np.ndarray, Q: np.ndarray, R: np.ndarray, Q_
 class Gains:
     """Time-varying feedback gains along a plan, on the ticks t (N,).
 
-    The law: u = u(t) + K(t) (x - x(t)), everything interpolated linearly between the ticks; tau
-    is the torque law (3) at the measured state (``input`` "acceleration").
+    The law: input = input_ref(t) + K(t) (x - x(t)), everything interpolated linearly between
+    the ticks; the input is the actuator torques (``input`` "torque") or the active accelerations,
+    turned into torques by the law (3) at the measured state (``input`` "acceleration").
 
     Attributes:
-        t: Tick times (N,) [s], from 0 to the horizon.
+        t: Tick times (N,) [s], from 0 to the horizon, 1 / rate apart.
         K: Gains (N, m, 2n), the state in the result file's order (q_a, dq_a, q_b, dq_b).
-        x: Reference states (N, 2n).
-        u: Reference accelerations (N, m).
-        tau: Reference torques (N, m).
-        input: "acceleration".
+        x: Reference states at the ticks (N, 2n).
+        u: Reference accelerations (N, m): the plan's, averaged over the tick that starts there.
+        tau: Reference torques (N, m): likewise.
+        input: "torque" or "acceleration".
     """
 
     t: np.ndarray
@@ -124,9 +150,18 @@ class Gains:
         return mix(self.K), mix(self.x), mix(self.u)
 
     def control(self, time: float, x: np.ndarray) -> np.ndarray:
-        """The law's u at a time and a measured state."""
-        K, x_ref, u_ref = self.at(time)
-        return u_ref + K @ (np.asarray(x, float) - x_ref)
+        """The law's input (u or tau, as ``input`` says) at a time and a measured state."""
+        K, x_ref, _ = self.at(time)
+        reference = self._reference_input(time)
+        return reference + K @ (np.asarray(x, float) - x_ref)
+
+    def _reference_input(self, time: float) -> np.ndarray:
+        t = self.t
+        time = min(max(float(time), t[0]), t[-1])
+        k = int(np.clip(np.searchsorted(t, time, side="right") - 1, 0, len(t) - 2))
+        w = (time - t[k]) / (t[k + 1] - t[k])
+        source = self.tau if self.input == "torque" else self.u
+        return (1.0 - w) * source[k] + w * source[k + 1]
 
     def save(self, path) -> str:
         """Write GAINS.npz atomically (keys t, K, x, u, tau, input)."""
@@ -136,7 +171,32 @@ class Gains:
                                                          input=np.str_(self.input)))
 
 
-def tracking_gains(problem, result, rate: float = 1000.0, weights: TrackingWeights | None = None) -> Gains:
+def torque_linearization(robot, x: np.ndarray, tau_active: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """(A, B) of the full dynamics x' = (v, ABA(q, v, tau - D v)) in the planning layout, B by the
+    actuator torques: Pinocchio's ABA derivatives, the friction's -M^-1 D added to d/dv."""
+    import pinocchio as pin
+
+    r = robot
+    theta, v = r.split(x)
+    q = r.configuration(theta)
+    tau = np.zeros(r.nv)
+    tau[r.idx_a] = tau_active
+    model, data = r.model, r.data
+    pin.computeABADerivatives(model, data, q, v, tau - r.damping * v)
+    Minv = np.array(data.Minv)
+    Minv = np.triu(Minv) + np.triu(Minv, 1).T  # Pinocchio fills the upper triangle
+    ddq_dq, ddq_dv = np.array(data.ddq_dq), np.array(data.ddq_dv) - Minv * r.damping[None, :]
+    n = r.state_dim
+    A, B = np.zeros((n, n)), np.zeros((n, r.m))
+    A[np.ix_(r.pos_in_x, r.vel_in_x)] = np.eye(r.nv)
+    A[np.ix_(r.vel_in_x, r.pos_in_x)] = ddq_dq
+    A[np.ix_(r.vel_in_x, r.vel_in_x)] = ddq_dv
+    B[r.vel_in_x, :] = Minv[:, r.idx_a]
+    return A, B
+
+
+def tracking_gains(problem, result, rate: float = 1000.0, weights: TrackingWeights | None = None,
+                   input: str = INPUT) -> Gains:
     """Time-varying LQR gains along a plan (its lambda on ``problem``, at the horizon planned), on
     ticks at ``rate`` Hz, from the exact linearization of (5) and the zero-order hold.
 
@@ -145,8 +205,11 @@ def tracking_gains(problem, result, rate: float = 1000.0, weights: TrackingWeigh
         result: A :class:`~uaplan.result.PlanResult` (or a result read back; its ``lam``).
         rate: Control rate [Hz]: the ticks are 1 / rate apart (the last one shortened to end at T).
         weights: The LQR weights (default :class:`TrackingWeights`()).
+        input: What the gains act on: ``torque`` (the default) or ``acceleration``.
     """
     validation.number("rate", rate, 1.0, limits.CONTROL_RATE)
+    if input not in INPUTS:
+        raise ProblemError.of("input", input, f"must be one of {', '.join(INPUTS)}")
     weights = weights or TrackingWeights()
     lam = np.asarray(result.lam, float)
     horizon = float(result.t[-1])
@@ -159,21 +222,31 @@ def tracking_gains(problem, result, rate: float = 1000.0, weights: TrackingWeigh
                                             f"{limits.GAIN_SAMPLES}")
     t = np.minimum(np.arange(ticks + 1) / rate, horizon)
     t[-1] = horizon
-    x = _reference_states(planned, lam, t)
-    u = planned.basis.controls(lam, t, planned.robot.m)
     system = planned.system
     n, m = system.state_dim, system.control_dim
+    mid = 0.5 * (t[:-1] + t[1:])
+    x_all = _reference_states(planned, lam, np.concatenate((t, mid)))
+    x, x_mid = x_all[: len(t)], x_all[len(t):]
+    u = planned.basis.controls(lam, t, m)
+    tau = np.array([system.torque(xk, uk) for xk, uk in zip(x, u)]).reshape(len(t), m)
+    # what a controller holds over tick k: the tick's average (Simpson), the best constant input
+    u_mid = planned.basis.controls(lam, mid, m)
+    tau_mid = np.array([system.torque(xk, uk) for xk, uk in zip(x_mid, u_mid)]).reshape(ticks, m)
+    u[:-1] = (u[:-1] + 4.0 * u_mid + u[1:]) / 6.0
+    tau[:-1] = (tau[:-1] + 4.0 * tau_mid + tau[1:]) / 6.0
     Phi, Gamma = np.empty((ticks, n, n)), np.empty((ticks, n, m))
     for k in range(ticks):
-        _, A, B = system.dynamics_and_jacobians(x[k], u[k])
+        if input == "torque":
+            A, B = torque_linearization(planned.robot, x[k], tau[k])
+        else:
+            _, A, B = system.dynamics_and_jacobians(x[k], u[k])
         Phi[k], Gamma[k] = zero_order_hold(A, B, t[k + 1] - t[k])
     Q, R, Qf = weights.matrices(n, m)
     K, _ = riccati(Phi, Gamma, Q, R, Qf)
     K = np.concatenate((-K, -K[-1:]))  # the last tick keeps the gain of the one before
-    tau = np.array([system.torque(xk, uk) for xk, uk in zip(x, u)]).reshape(len(t), m)
     for a in (t, K, x, u, tau):
         a.setflags(write=False)
-    return Gains(t, K, x, u, tau)
+    return Gains(t, K, x, u, tau, input)
 
 
 def _reference_states(problem, lam: np.ndarray, t: np.ndarray) -> np.ndarray:
@@ -185,3 +258,34 @@ def _reference_states(problem, lam: np.ndarray, t: np.ndarray) -> np.ndarray:
     if not check.success:
         raise ProblemError.of("result", "the plan", f"cannot be tracked: its re-simulation failed ({check.message})")
     return np.array([np.interp(t, check.t, check.x[:, i]) for i in range(check.x.shape[1])]).T
+
+
+def load_gains(path, problem) -> Gains:
+    """Read a gains file written by :meth:`Gains.save` for ``problem``, everything checked
+    (sizes before data, shapes against the problem's state and controls, finite values)."""
+    from .errors import ResultFileError
+    from .result import _read_members
+
+    path = str(path)
+    try:
+        arrays = _read_members(path)
+    except (OSError, ValueError, EOFError) as e:
+        raise ResultFileError(path, f"is not a uaplan gains file ({e})") from None
+    except Exception as e:  # a damaged archive: zipfile's BadZipFile and the like
+        raise ResultFileError(path, f"is not a uaplan gains file ({type(e).__name__})") from None
+    missing = sorted({"t", "K", "x", "u", "tau", "input"} - set(arrays))
+    if missing:
+        raise ResultFileError(path, f"has no {', '.join(missing)}: not a uaplan gains file")
+    n, m = problem.robot.state_dim, problem.robot.m
+    t, K, x, u, tau = (np.asarray(arrays[k]) for k in ("t", "K", "x", "u", "tau"))
+    N = t.shape[0] if t.ndim == 1 else -1
+    shapes = {"t": (t, (N,)), "K": (K, (N, m, n)), "x": (x, (N, n)), "u": (u, (N, m)), "tau": (tau, (N, m))}
+    for key, (a, shape) in shapes.items():
+        if N < 2 or a.shape != shape or a.dtype.kind != "f" or not np.all(np.isfinite(a)):
+            raise ResultFileError(path, f"{key} must be finite numbers of shape {shape} for this task "
+                                        f"(N ticks >= 2, m = {m}, 2n = {n}), got {a.shape}")
+    if not np.all(np.diff(t) > 0):
+        raise ResultFileError(path, "t must increase")
+    if str(arrays["input"]) not in INPUTS:
+        raise ResultFileError(path, f"input must be one of {', '.join(INPUTS)}, got {str(arrays['input'])[:40]!r}")
+    return Gains(t, K, x, u, tau, str(arrays["input"]))
