@@ -94,6 +94,17 @@ def test_minimum_effort_on_a_linear_system_is_the_least_norm_solution():
     assert evaluation.costs[1] == pytest.approx(exact @ G @ exact, rel=1e-9)
 
 
+def _least_norm_at_unit_horizon(basis, goal):
+    """(lambda, G): the least-effort rest-to-rest plan of the double integrator at T = 1 and the
+    basis' Gram matrix there, by 200-point Gauss-Legendre quadrature."""
+    nodes, weights = np.polynomial.legendre.leggauss(200)
+    t = 0.5 * (nodes + 1.0)
+    phi = basis.with_horizon(1.0).values(t)
+    G = phi.T @ (0.5 * weights[:, None] * phi)
+    M = np.vstack((((1.0 - t) * 0.5 * weights) @ phi, (0.5 * weights) @ phi))
+    return np.linalg.solve(G, M.T @ np.linalg.solve(M @ np.linalg.solve(G, M.T), goal)), G
+
+
 def test_effort_plus_weighted_duration_with_a_free_horizon_has_its_closed_form_horizon():
     """Rest to rest over a distance D on a double integrator, minimizing J = integral u^2 + w T
     with T free: by time scaling the least-norm effort at horizon T is E1 D^2 / T^3 (E1 the
@@ -106,12 +117,7 @@ def test_effort_plus_weighted_duration_with_a_free_horizon_has_its_closed_form_h
     goal = np.array([D, 0.0])
     planner, basis, history = _stand_in_planner(goal, objective=Objective([ControlEffort(), (w, Duration())]),
                                                 free_horizon=FreeHorizon(0.2, 5.0))
-    nodes, weights = np.polynomial.legendre.leggauss(200)
-    t = 0.5 * (nodes + 1.0)
-    phi = basis.with_horizon(1.0).values(t)
-    G = phi.T @ (0.5 * weights[:, None] * phi)
-    M = np.vstack((((1.0 - t) * 0.5 * weights) @ phi, (0.5 * weights) @ phi))
-    least = np.linalg.solve(G, M.T @ np.linalg.solve(M @ np.linalg.solve(G, M.T), goal))
+    least, G = _least_norm_at_unit_horizon(basis, goal)
     E1 = least @ G @ least
     T_star = (3.0 * E1 * D ** 2 / w) ** 0.25
     # a plan at T = 1 to start from (the least-norm one), away from T*
@@ -131,12 +137,7 @@ def test_effort_alone_with_a_free_horizon_ends_on_its_longest_horizon():
 
     goal = np.array([1.0, 0.0])
     planner, basis, history = _stand_in_planner(goal, free_horizon=FreeHorizon(0.5, 2.0))
-    nodes, weights = np.polynomial.legendre.leggauss(200)
-    t = 0.5 * (nodes + 1.0)
-    phi = basis.with_horizon(1.0).values(t)
-    G = phi.T @ (0.5 * weights[:, None] * phi)
-    M = np.vstack((((1.0 - t) * 0.5 * weights) @ phi, (0.5 * weights) @ phi))
-    least = np.linalg.solve(G, M.T @ np.linalg.solve(M @ np.linalg.solve(G, M.T), goal))
+    least, G = _least_norm_at_unit_horizon(basis, goal)
     z0 = np.append(least, 1.0)
     status, z, evaluation, optimality = optimize(planner, z0, planner.end_point_map(z0, jacobian=True), history, 60)
     assert status is Status.CONVERGED and optimality <= 1e-9

@@ -69,7 +69,20 @@ class RunningCost(ABC):
         return f"{type(self).__name__}()"
 
 
-class StateSquared(RunningCost):
+class _Parameterless(RunningCost):
+    """A member without parameters: every instance equal, the kernel's kind by name."""
+
+    def compiled_spec(self):
+        return self.kind, []
+
+    def __eq__(self, other):
+        return type(other) is type(self)
+
+    def __hash__(self):
+        return hash(type(self))
+
+
+class StateSquared(_Parameterless):
     """r(x) = x^T x, the regularizer of the penalty row (11)."""
 
     kind = "state_squared"
@@ -83,15 +96,6 @@ class StateSquared(RunningCost):
     def values(self, x, u=None, tau=None) -> np.ndarray:
         x = np.asarray(x, float)
         return np.einsum("ki,ki->k", x, x)
-
-    def compiled_spec(self):
-        return self.kind, []
-
-    def __eq__(self, other):
-        return type(other) is type(self)
-
-    def __hash__(self):
-        return hash(type(self))
 
 
 class _Weighted(RunningCost):
@@ -191,7 +195,7 @@ class TorqueEffort(_Weighted):
         return np.einsum("ki,i,ki->k", tau, self._w(tau.shape[-1]), tau)
 
 
-class Duration(RunningCost):
+class Duration(_Parameterless):
     """L = 1: its integral is the horizon T.  It depends on no state, control or torque, so its
     only derivative is the one by a free horizon (:mod:`uaplan.horizon`), dT/dT = 1, which the
     end-point map's time scaling gives exactly; with a fixed horizon it is a constant."""
@@ -206,15 +210,6 @@ class Duration(RunningCost):
 
     def values(self, x, u=None, tau=None) -> np.ndarray:
         return np.ones(len(x))
-
-    def compiled_spec(self):
-        return self.kind, []
-
-    def __eq__(self, other):
-        return type(other) is type(self)
-
-    def __hash__(self):
-        return hash(type(self))
 
 
 #: The members by kind name, for task files and messages.

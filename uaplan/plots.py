@@ -71,6 +71,17 @@ def plot_bounds(problem: Problem, result, out_dir: str) -> str | None:
     return _save(fig, out_dir, "bounds.png")
 
 
+def _label_state_axes(axes, labels) -> None:
+    """A grid of one panel per state: labels and grids, the spare panels hidden, time below."""
+    for ax, label in zip(axes.flat, labels):
+        ax.set_ylabel(label, fontsize=8)
+        ax.grid(alpha=0.3)
+    for ax in axes.flat[len(labels):]:
+        ax.set_visible(False)
+    for ax in axes[-1]:
+        ax.set_xlabel("t [s]")
+
+
 def plot_states(problem: Problem, result, out_dir: str) -> str:
     """Every state component against time, with bounds dotted where there are any."""
     plt = _pyplot()
@@ -92,12 +103,7 @@ def plot_states(problem: Problem, result, out_dir: str) -> str:
                 for limit in (bound.lower, bound.upper):
                     if np.isfinite(limit):
                         ax.axhline(limit, color="k", linestyle=":", linewidth=1.2)
-        ax.set_ylabel(label, fontsize=8)
-        ax.grid(alpha=0.3)
-    for ax in axes.flat[n:]:
-        ax.set_visible(False)
-    for ax in axes[-1]:
-        ax.set_xlabel("t [s]")
+    _label_state_axes(axes, labels)
     fig.suptitle("states x = (q_a, dq_a, q_b, dq_b); start" + (" and goal" if state_goal else "") + " marked")
     return _save(fig, out_dir, "states.png")
 
@@ -242,12 +248,7 @@ def plot_trials(problem: Problem, gains, trials, out_dir: str, name: str = "trac
         ax.plot(gains.t, gains.x[:, i], color="k", linewidth=1.2)
         low, high = gains.x[:, i].min() - 0.5 * span[i], gains.x[:, i].max() + 0.5 * span[i]
         ax.set_ylim(low, high)  # an open-loop trial that runs away does not flatten the funnel
-        ax.set_ylabel(label, fontsize=8)
-        ax.grid(alpha=0.3)
-    for ax in axes.flat[n:]:
-        ax.set_visible(False)
-    for ax in axes[-1]:
-        ax.set_xlabel("t [s]")
+    _label_state_axes(axes, labels)
     axes.flat[0].set_title(f"plan (black), closed loop (blue, {len(trials.closed_loop)}), open loop (orange, "
                            f"{len(trials.open_loop)})", fontsize=9)
     fig.tight_layout()
