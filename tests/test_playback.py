@@ -158,3 +158,22 @@ def test_ur5_renders_whole_along_its_kinematics(ur5_renders):
     expected = np.asarray(mask, dtype=bool)
     iou = (expected & silhouette).sum() / (expected | silhouette).sum()
     assert iou >= 0.8, f"intersection over union {iou:.2f} of the rendered and the projected meshes"
+
+
+def test_a_closed_loop_trial_plays_beside_the_plan(html, tmp_path):
+    """uaplan track --html: the same page with a simulated robot's run in blue beside the plan."""
+    from uaplan.closed_loop import ModelUncertainty, draw, simulate
+
+    task = load_task(os.path.join(EXAMPLES, "pr_friction.yaml"))
+    problem = task.problem.with_settings(steps=100, max_iterations=3)
+    result = plan(problem)
+    plant, x0 = draw(problem.robot, problem.start, ModelUncertainty(0.3, 0.5, 0.3), np.random.default_rng(0))
+    trial = simulate(problem, result.lam, result.horizon, plant, x0, rate=200.0)
+    both = str(tmp_path / "both.html")
+    export_html(problem, result, task.urdf, both, trial)
+    plan_only = screenshot(f"file://{html}", str(tmp_path / "plan.png"))
+    shown = screenshot(f"file://{both}", str(tmp_path / "both.png"))
+    blue = (shown[..., 2] > shown[..., 0] + 60) & (shown[..., 2] > shown[..., 1] + 30)
+    blue_before = (plan_only[..., 2] > plan_only[..., 0] + 60) & (plan_only[..., 2] > plan_only[..., 1] + 30)
+    assert (np.abs(shown - plan_only).sum(axis=2) > 60).sum() > 50, "the trial's robot is not drawn"
+    assert blue.sum() > blue_before.sum(), "no blue robot beside the plan"

@@ -101,6 +101,8 @@ def get_argument_parser() -> argparse.ArgumentParser:
                        help="each start state entry off by up to this (default 0.01)")
     track.add_argument("--seed", type=_count("seed", 0, limits.SEED), default=0, help="seed of the trials")
     track.add_argument("--plot", metavar="DIR", help="write the trials' funnel plot (tracking.png) into DIR")
+    track.add_argument("--html", metavar="FILE", help="write an HTML animation of the plan with the median "
+                                                      "closed-loop trial beside it (needs --trials)")
     track.set_defaults(run=track_command)
 
     export = sub.add_parser("export", help="write a planned motion's samples for other tools")
@@ -379,6 +381,13 @@ def track_command(args: argparse.Namespace) -> int:
     output = None if args.output is None else check_output_file("--output", args.output, inputs)
     if args.plot is not None:
         check_output_directory("--plot", args.plot, ("tracking.png",), inputs)
+    if args.html is not None:
+        if not args.trials:
+            raise OutputError("--html", args.html, "shows a closed-loop trial: give --trials N")
+        check_output_file("--html", args.html, inputs)
+        from .playback import geometry_models
+
+        geometry_models(task.urdf)  # a missing mesh is refused now, not after the trials
     result = _load_result_for(task, args.result)
     from .tracking import tracking_gains
 
@@ -414,6 +423,14 @@ def track_command(args: argparse.Namespace) -> int:
             from .plots import plot_trials
 
             print(f"figure written to {plot_trials(task.problem, gains, trials, args.plot)}")
+        if args.html is not None:
+            from .playback import export_html
+
+            errors = [trial.terminal_error for trial in trials.closed_loop]
+            median = trials.closed_loop[int(np.argsort(errors)[len(errors) // 2])]
+            print(f"animation written to {export_html(task.problem, result, task.urdf, args.html, median)} "
+                  f"(the plan and, in blue, the closed-loop trial of median terminal error "
+                  f"{median.terminal_error:.3g})")
     return EXIT_SUCCESS
 
 

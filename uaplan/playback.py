@@ -181,24 +181,48 @@ def _frame_camera(viewer, problem: Problem, result) -> Camera:
 
 def _configurations(problem: Problem, result) -> tuple[np.ndarray, list[np.ndarray]]:
     """Frame times and Pinocchio configurations of the motion, resampled at FRAME_RATE."""
+    return _motion_configurations(problem, result.t, result.x)
+
+
+def _motion_configurations(problem: Problem, t: np.ndarray, states: np.ndarray):
+    """Frame times and configurations of the states at times t, resampled at FRAME_RATE."""
     robot = problem.robot
-    horizon = float(result.t[-1])  # (a free horizon's: the one planned)
+    horizon = float(t[-1])  # (a free horizon's: the one planned)
     frames = max(int(round(horizon * FRAME_RATE)), 1) + 1
     times = np.linspace(0.0, horizon, frames)
-    x = np.array([np.interp(times, result.t, result.x[:, i]) for i in range(result.x.shape[1])]).T
+    x = np.array([np.interp(times, t, states[:, i]) for i in range(states.shape[1])]).T
     return times, [robot.configuration(robot.split(xi)[0]).copy() for xi in x]
 
 
-def _animation(moving, viewer, configurations):
+def _animation(moving, viewer, configurations, others=()):
+    """The animation of ``moving`` along ``configurations`` and of each (visualizer,
+    configurations) in ``others`` on the same frames."""
     from meshcat.animation import Animation
 
     animation = Animation(default_framerate=FRAME_RATE)
-    for i, q in enumerate(configurations):
+    tracks = [(moving, configurations), *others]
+    for i in range(len(configurations)):
         with animation.at_frame(viewer, i) as frame:
-            moving.viewer = frame  # pinocchio's display() writes the transforms into the frame
-            moving.display(q)
-    moving.viewer = viewer
+            for visualizer, qs in tracks:
+                visualizer.viewer = frame  # pinocchio's display() writes the transforms into the frame
+                visualizer.display(qs[min(i, len(qs) - 1)])
+    for visualizer, _ in tracks:
+        visualizer.viewer = viewer
     return animation
+
+
+def _tinted(problem: Problem, urdf: str, viewer, name: str, rgba):
+    """Another copy of the robot under ``SCENE/name``, every visual in one colour."""
+    MeshcatVisualizer = _visualizer_class()  # noqa: N806
+
+    collision_model, visual_model = geometry_models(urdf)
+    for geometry in visual_model.geometryObjects:
+        geometry.meshColor = np.array(rgba, dtype=float)
+        geometry.overrideMaterial = True
+    copy = MeshcatVisualizer(problem.robot.model, collision_model, visual_model)
+    copy.initViewer(viewer=viewer)
+    copy.loadViewerModel(f"{SCENE}/{name}")
+    return copy
 
 
 def _stop_server(viewer) -> None:
@@ -248,11 +272,17 @@ def play(problem: Problem, result, urdf: str, loops: int | None = None, open_bro
     return url
 
 
-def export_html(problem: Problem, result, urdf: str, path: str) -> str:
+#: The colour of a closed-loop trial shown beside the plan (RGBA).
+TRIAL_COLOR = (0.2, 0.45, 0.9, 0.55)
+
+
+def export_html(problem: Problem, result, urdf: str, path: str, trial=None) -> str:
     """Write a single self-contained HTML file that plays the motion offline, looping.
 
     The scene and the animation are recorded by a local meshcat server and packed, with meshcat's
-    JavaScript, into one page (meshcat's static HTML export).
+    JavaScript, into one page (meshcat's static HTML export).  With ``trial`` (a
+    :class:`~uaplan.closed_loop.Trial`: a simulated robot's run) that run plays beside the plan,
+    in blue.
     """
     viewer = _viewer()
     try:
@@ -261,7 +291,12 @@ def export_html(problem: Problem, result, urdf: str, path: str) -> str:
         _frame_camera(viewer, problem, result)
         _, configurations = _configurations(problem, result)
         moving.display(configurations[0])
-        viewer.set_animation(_animation(moving, viewer, configurations), play=True, repetitions=1_000_000)
+        others = []
+        if trial is not None:
+            finite = np.all(np.isfinite(trial.x), axis=1)
+            _, trial_configurations = _motion_configurations(problem, trial.t[finite], trial.x[finite])
+            others.append((_tinted(problem, urdf, viewer, "trial", TRIAL_COLOR), trial_configurations))
+        viewer.set_animation(_animation(moving, viewer, configurations, others), play=True, repetitions=1_000_000)
         html = viewer.static_html()
     finally:
         _stop_server(viewer)
