@@ -43,6 +43,8 @@ def main() -> None:
         task = uaplan.load_task(os.path.join(os.path.dirname(HERE), "examples", f"{name}.yaml"))
         problem = task.problem
         result = uaplan.plan(problem)
+        if not result.success:  # rr_friction_restarts.yaml: its header asks for --restarts 4
+            result = uaplan.plan(problem, restarts=4)
         open_done = False
         for q, r, qf in weights:
             started = time.perf_counter()

@@ -418,7 +418,7 @@ def track_command(args: argparse.Namespace) -> int:
                                       seed=args.seed, progress=progress)
         if live:
             print()
-        print(trials.table())
+        print(trials.table(problem=task.problem))
         if args.plot is not None:
             from .plots import plot_trials
 

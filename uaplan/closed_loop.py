@@ -173,8 +173,26 @@ class MonteCarlo:
         return {"median": float(np.median(errors)), "p90": float(np.percentile(errors, 90)),
                 "worst": float(np.max(errors)), "success": float(np.mean(errors <= success))}
 
-    def table(self, success: float = 0.05) -> str:
-        """A terminal table of both loops."""
+    def worst_margins(self, problem, closed: bool) -> dict[str, float]:
+        """The smallest margin of every state and torque bound over the trials' ticks (negative:
+        crossed by that much); control bounds are not measured (a trial holds torques)."""
+        from .constraints import StateBound, TorqueBound
+
+        out: dict[str, float] = {}
+        for bound in problem.bounds:
+            if not isinstance(bound, (StateBound, TorqueBound)):
+                continue
+            margins = []
+            for trial in (self.closed_loop if closed else self.open_loop):
+                finite = np.all(np.isfinite(trial.x[:-1]), axis=1) & np.all(np.isfinite(trial.tau), axis=1)
+                x, tau = trial.x[:-1][finite], trial.tau[finite]
+                if len(x):
+                    margins.append(bound.margin(bound.values(x, np.zeros((len(x), tau.shape[1])), tau)))
+            out[bound.label] = min(margins, default=np.nan)
+        return out
+
+    def table(self, success: float = 0.05, problem=None) -> str:
+        """A terminal table of both loops (with ``problem``, each bound's worst margin too)."""
         lines = [f"{len(self.open_loop)} trials, mass +-{self.error.mass:g}, friction +-{self.error.friction:g}, "
                  f"start +-{self.error.start:g}, torques held at {self.rate:g} Hz (seed {self.seed})",
                  f"{'loop':8s} {'median':>10s} {'p90':>10s} {'worst':>10s} {'error <= ' + format(success, 'g'):>14s}"]
@@ -183,6 +201,11 @@ class MonteCarlo:
             if s:
                 lines.append(f"{name:8s} {s['median']:10.3g} {s['p90']:10.3g} {s['worst']:10.3g} "
                              f"{100 * s['success']:13.0f}%")
+        if problem is not None and self.closed_loop:
+            for closed, name in ((False, "open"), (True, "closed")):
+                if closed or self.open_loop:
+                    for label, margin in self.worst_margins(problem, closed).items():
+                        lines.append(f"{name:8s} worst margin of bound {label}: {margin:+.4g}")
         return "\n".join(lines)
 
 
