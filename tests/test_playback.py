@@ -103,8 +103,8 @@ def ur5_renders(tmp_path_factory):
     export_html(problem, still, task.urdf, str(directory / "robot.html"))
     original = playback._animation
 
-    def without_robot(moving, viewer, configurations):
-        animation = original(moving, viewer, configurations)
+    def without_robot(moving, viewer, configurations, others=()):
+        animation = original(moving, viewer, configurations, others)
         viewer[playback.SCENE].set_property("visible", False)
         return animation
 
