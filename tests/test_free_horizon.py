@@ -64,7 +64,7 @@ def test_the_horizon_column_is_the_derivative_of_the_discrete_map(kernel, integr
     np.testing.assert_allclose(exact, fd, rtol=0, atol=1e-7 * np.abs(fd).max())
     share = ((segment[1] or 1.0) - segment[0])
     assert r.costs[-1] == pytest.approx(share * T, rel=1e-13) and r.cost_gradients[-1, -1] == pytest.approx(share)
-    # the lambda columns are those of the map at horizon T without the column
+    # evaluated at the basis' own horizon (horizon=None) the map has no d/dT column
     fixed = epm(lam, jacobian=True, horizon=None, state_sensitivity=segment[0] > 0)
     assert fixed.jacobian.shape[1] == r.jacobian.shape[1] - 1
 

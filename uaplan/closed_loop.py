@@ -94,15 +94,13 @@ def draw(robot, start: np.ndarray, error: ModelUncertainty, rng: np.random.Gener
 
 
 def held_controls(problem, lam: np.ndarray, t: np.ndarray) -> np.ndarray:
-    """The accelerations to hold over each tick [t_k, t_(k+1)]: the plan's u averaged over it
-    (Simpson's rule), the best constant input to second order; the last tick's own u at T."""
+    """The accelerations to hold over each tick: the plan's u averaged over it
+    (:func:`uaplan.tracking.tick_average`)."""
+    from .tracking import tick_average
+
     basis, m = problem.basis, problem.robot.m
     lam = np.asarray(lam, float)
-    u = basis.controls(lam, t, m)
-    mid = basis.controls(lam, 0.5 * (t[:-1] + t[1:]), m)
-    held = u.copy()
-    held[:-1] = (u[:-1] + 4.0 * mid + u[1:]) / 6.0
-    return held
+    return tick_average(basis.controls(lam, t, m), basis.controls(lam, 0.5 * (t[:-1] + t[1:]), m))
 
 
 @dataclass(frozen=True)
@@ -126,9 +124,10 @@ def simulate(problem, lam: np.ndarray, horizon: float, plant: Plant, x0: np.ndar
     (``gains`` None) or closed loop, the torques held between the ticks at ``rate`` Hz."""
     planned = problem.at_horizon(horizon)
     system, m = planned.system, planned.robot.m
-    ticks = int(np.ceil(horizon * rate - 1e-9))
-    t = np.minimum(np.arange(ticks + 1) / rate, horizon)
-    t[-1] = horizon
+    from .tracking import tick_times
+
+    t = tick_times(horizon, rate)
+    ticks = len(t) - 1
     u_plan = held_controls(planned, lam, t)
     X = np.full((ticks + 1, planned.robot.state_dim), np.nan)
     taus = np.full((ticks, m), np.nan)

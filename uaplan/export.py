@@ -22,7 +22,6 @@ from typing import Any
 
 import numpy as np
 
-from . import limits, validation
 from .errors import ProblemError
 
 FORMATS = ("csv", "json")
@@ -30,22 +29,14 @@ FORMATS = ("csv", "json")
 
 def samples(problem, result, rate: float) -> dict[str, Any]:
     """The exported samples: t (K,), q, dq, ddq, tau (K, joints) in model order, and x, u."""
-    validation.number("rate", rate, 1.0, limits.CONTROL_RATE)
+    from .tracking import reference_states, tick_times
+
     horizon = float(result.t[-1])
     planned = problem.at_horizon(horizon)
-    count = int(np.ceil(horizon * rate - 1e-9)) + 1
-    if count > limits.GAIN_SAMPLES:
-        raise ProblemError.of("rate", rate, f"gives {count} samples over {horizon:g} s, more than the limit of "
-                                            f"{limits.GAIN_SAMPLES}")
-    t = np.minimum(np.arange(count) / rate, horizon)
-    t[-1] = horizon
-    from .verification import verify
-
+    t = tick_times(horizon, rate)
+    count = len(t)
     lam = np.asarray(result.lam, float)
-    check = verify(planned, lam)
-    if not check.success:
-        raise ProblemError.of("result", "the plan", f"cannot be exported: its re-simulation failed ({check.message})")
-    x = np.array([np.interp(t, check.t, check.x[:, i]) for i in range(check.x.shape[1])]).T
+    x = reference_states(planned, lam, t)
     robot, system = planned.robot, planned.system
     u = planned.basis.controls(lam, t, robot.m)
     nv = robot.nv

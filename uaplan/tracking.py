@@ -141,27 +141,18 @@ class Gains:
     input: str = INPUT
 
     def at(self, time: float) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-        """(K, x_ref, u_ref) at a time, interpolated linearly between the ticks."""
+        """(K, x_ref, input_ref) at a time, interpolated linearly between the ticks."""
         t = self.t
         time = min(max(float(time), t[0]), t[-1])
         k = int(np.clip(np.searchsorted(t, time, side="right") - 1, 0, len(t) - 2))
         w = (time - t[k]) / (t[k + 1] - t[k])
         mix = lambda a: (1.0 - w) * a[k] + w * a[k + 1]  # noqa: E731
-        return mix(self.K), mix(self.x), mix(self.u)
+        return mix(self.K), mix(self.x), mix(self.tau if self.input == "torque" else self.u)
 
     def control(self, time: float, x: np.ndarray) -> np.ndarray:
         """The law's input (u or tau, as ``input`` says) at a time and a measured state."""
-        K, x_ref, _ = self.at(time)
-        reference = self._reference_input(time)
+        K, x_ref, reference = self.at(time)
         return reference + K @ (np.asarray(x, float) - x_ref)
-
-    def _reference_input(self, time: float) -> np.ndarray:
-        t = self.t
-        time = min(max(float(time), t[0]), t[-1])
-        k = int(np.clip(np.searchsorted(t, time, side="right") - 1, 0, len(t) - 2))
-        w = (time - t[k]) / (t[k + 1] - t[k])
-        source = self.tau if self.input == "torque" else self.u
-        return (1.0 - w) * source[k] + w * source[k + 1]
 
     def save(self, path) -> str:
         """Write GAINS.npz atomically (keys t, K, x, u, tau, input)."""
@@ -216,24 +207,19 @@ def tracking_gains(problem, result, rate: float = 1000.0, weights: TrackingWeigh
     planned = problem.at_horizon(horizon)
     if lam.shape != (planned.parameter_size,):
         raise ProblemError.of("result.lam", lam.tolist(), f"must have {planned.parameter_size} entries")
-    ticks = int(np.ceil(horizon * rate - 1e-9))
-    if ticks + 1 > limits.GAIN_SAMPLES:
-        raise ProblemError.of("rate", rate, f"gives {ticks + 1} ticks over {horizon:g} s, more than the limit of "
-                                            f"{limits.GAIN_SAMPLES}")
-    t = np.minimum(np.arange(ticks + 1) / rate, horizon)
-    t[-1] = horizon
+    t = tick_times(horizon, rate)
+    ticks = len(t) - 1
     system = planned.system
     n, m = system.state_dim, system.control_dim
     mid = 0.5 * (t[:-1] + t[1:])
-    x_all = _reference_states(planned, lam, np.concatenate((t, mid)))
+    x_all = reference_states(planned, lam, np.concatenate((t, mid)))
     x, x_mid = x_all[: len(t)], x_all[len(t):]
     u = planned.basis.controls(lam, t, m)
     tau = np.array([system.torque(xk, uk) for xk, uk in zip(x, u)]).reshape(len(t), m)
     # what a controller holds over tick k: the tick's average (Simpson), the best constant input
     u_mid = planned.basis.controls(lam, mid, m)
     tau_mid = np.array([system.torque(xk, uk) for xk, uk in zip(x_mid, u_mid)]).reshape(ticks, m)
-    u[:-1] = (u[:-1] + 4.0 * u_mid + u[1:]) / 6.0
-    tau[:-1] = (tau[:-1] + 4.0 * tau_mid + tau[1:]) / 6.0
+    u, tau = tick_average(u, u_mid), tick_average(tau, tau_mid)
     Phi, Gamma = np.empty((ticks, n, n)), np.empty((ticks, n, m))
     for k in range(ticks):
         if input == "torque":
@@ -249,14 +235,36 @@ def tracking_gains(problem, result, rate: float = 1000.0, weights: TrackingWeigh
     return Gains(t, K, x, u, tau, input)
 
 
-def _reference_states(problem, lam: np.ndarray, t: np.ndarray) -> np.ndarray:
-    """x_ref at the ticks: the dense re-simulation's motion (DOP853 at 1e-11), interpolated
-    linearly from its samples (at least 1000 per second)."""
+def tick_times(horizon: float, rate: float) -> np.ndarray:
+    """The control ticks 1 / rate apart over [0, horizon], the last one at the horizon."""
+    validation.number("rate", rate, 1.0, limits.CONTROL_RATE)
+    count = int(np.ceil(horizon * rate - 1e-9)) + 1
+    if count > limits.GAIN_SAMPLES:
+        raise ProblemError.of("rate", rate, f"gives {count} samples over {horizon:g} s, more than the limit of "
+                                            f"{limits.GAIN_SAMPLES}")
+    t = np.minimum(np.arange(count) / rate, horizon)
+    t[-1] = horizon
+    return t
+
+
+def tick_average(at_ticks: np.ndarray, at_middles: np.ndarray) -> np.ndarray:
+    """What to hold over each tick: the average over it by Simpson's rule from the values at the
+    ticks (N, ...) and at the ticks' middles (N - 1, ...), the best constant to second order; the
+    last tick keeps its own value."""
+    held = np.array(at_ticks, dtype=float)
+    held[:-1] = (at_ticks[:-1] + 4.0 * at_middles + at_ticks[1:]) / 6.0
+    return held
+
+
+def reference_states(problem, lam: np.ndarray, t: np.ndarray) -> np.ndarray:
+    """The plan's states at times t: the dense re-simulation's motion (DOP853 at 1e-11),
+    interpolated linearly from its samples (at least 1000 per second)."""
     from .verification import verify
 
     check = verify(problem, lam)
     if not check.success:
-        raise ProblemError.of("result", "the plan", f"cannot be tracked: its re-simulation failed ({check.message})")
+        raise ProblemError.of("result", "the plan", f"has no motion to follow: its re-simulation failed "
+                                                    f"({check.message})")
     return np.array([np.interp(t, check.t, check.x[:, i]) for i in range(check.x.shape[1])]).T
 
 
