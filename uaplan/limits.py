@@ -66,5 +66,9 @@ URDF_FILE_BYTES = 64 << 20
 #: Feedback gains (:mod:`uaplan.tracking`): the control rate [Hz] and the ticks a gains file holds.
 CONTROL_RATE = 100_000.0
 GAIN_SAMPLES = 200_000
+#: A link's mass and inertia factor (``robot.mass_scale``, :func:`uaplan.identify`).
+MASS_SCALE = (1e-3, 1e3)
+#: Largest run log read by ``uaplan identify`` [bytes].
+LOG_FILE_BYTES = 64 << 20
 #: Monte-Carlo trials of a closed-loop check (:mod:`uaplan.closed_loop`).
 TRIALS = 10_000

@@ -117,6 +117,28 @@ def captured_stderr():
             lines.extend(line.strip() for line in text.splitlines() if line.strip())
 
 
+def _per_joint(source: str, names: list[str], what: str, values, low: float, high: float) -> dict[str, float]:
+    """A mapping of joint names to numbers in [low, high] (``friction``, ``mass_scale``), checked."""
+    if values is None:
+        return {}
+    if not isinstance(values, Mapping):
+        raise ModelError.of(what, values, "must map joint names to numbers")
+    checked = {}
+    for name, value in values.items():
+        if name not in names:
+            raise ModelError(f"{shown_path(source)}: {what} names joint {shorten(name)}, not in the model "
+                             f"(joints: {listing(names)})", f"{what}.{name}", value)
+        bound = f">= {low:g}" if high == np.inf else f"in [{low:g}, {high:g}]"
+        if isinstance(value, bool) or not isinstance(value, (int, float, np.integer, np.floating)):
+            raise ModelError(f"{shown_path(source)}: {what} of {shorten(name)} must be a number {bound}, "
+                             f"got {shorten(value)}", f"{what}.{name}", value)
+        if not (np.isfinite(float(value)) and low <= float(value) <= high):
+            raise ModelError(f"{shown_path(source)}: {what} of {shorten(name)} must be {bound}, "
+                             f"got {float(value)}", f"{what}.{name}", value)
+        checked[name] = float(value)
+    return checked
+
+
 def load_model(urdf: str) -> "pin.Model":
     """Pinocchio's model of a URDF given as a file path or as ``example-robot-data:NAME``."""
     path = resolve_urdf(urdf)
@@ -143,6 +165,9 @@ class Robot:
             ``model.damping`` (the URDF's ``<dynamics damping>``).
         gravity: Gravity vector [m/s^2]; ``None`` keeps the model's.
         source: Where the model came from (for messages).
+        mass_scale: A factor per joint name on the mass and rotational inertia of the body that
+            joint moves (its child link and everything fixed to it; the centre of mass stays),
+            as :func:`uaplan.identify` estimates them; joints not named keep the URDF's.
     """
 
     def __init__(
@@ -152,6 +177,7 @@ class Robot:
         friction: Mapping[str, float] | None = None,
         gravity: npt.ArrayLike | None = None,
         source: str = "<model>",
+        mass_scale: Mapping[str, float] | None = None,
     ):
         if not isinstance(model, pin.Model):
             raise ModelError.of("model", model, "must be a pinocchio.Model (or use Robot.from_urdf(path, passive))")
@@ -201,24 +227,13 @@ class Robot:
                                  "inertia tensor that is not "
                                  f"positive semi-definite (eigenvalues {', '.join(f'{v:.3g}' for v in eig)})")
 
-        if friction is not None and not isinstance(friction, Mapping):
-            raise ModelError.of("friction", friction, "must map joint names to viscous coefficients")
-        if friction:
-            for name, value in friction.items():
-                if name not in names:
-                    raise ModelError(
-                        f"{shown_path(source)}: friction names joint {shorten(name)}, not in the model "
-                        f"(joints: {listing(names)})",
-                        f"friction.{name}", value)
-                if isinstance(value, bool) or not isinstance(value, (int, float, np.integer, np.floating)):
-                    raise ModelError(f"{shown_path(source)}: friction of {shorten(name)} must be a number >= 0, "
-                                     f"got {shorten(value)}",
-                                     f"friction.{name}", value)
-                value = float(value)
-                if not np.isfinite(value) or value < 0:
-                    raise ModelError(f"{shown_path(source)}: friction of {shorten(name)} must be >= 0, got {value}",
-                                     f"friction.{name}", value)
-                self.model.damping[self.joint(name).idx_v] = value
+        for name, value in _per_joint(source, names, "friction", friction, 0.0, np.inf).items():
+            self.model.damping[self.joint(name).idx_v] = value
+        self.mass_scale = _per_joint(source, names, "mass_scale", mass_scale, *limits.MASS_SCALE)
+        for name, factor in self.mass_scale.items():
+            j = names.index(name) + 1
+            inertia = self.model.inertias[j]
+            self.model.inertias[j] = pin.Inertia(inertia.mass * factor, inertia.lever, inertia.inertia * factor)
         for joint in self.joints:
             damping = float(self.model.damping[joint.idx_v])
             if not (np.isfinite(damping) and damping >= 0):
@@ -276,12 +291,13 @@ class Robot:
         passive: Sequence[str],
         friction: Mapping[str, float] | None = None,
         gravity: npt.ArrayLike | None = None,
+        mass_scale: Mapping[str, float] | None = None,
     ) -> "Robot":
         """Load a URDF file (or ``example-robot-data:NAME``) with its passive joints."""
         if not isinstance(urdf, (str, os.PathLike)):
             raise ModelError.of("urdf", urdf, f"must be a URDF file path or {EXAMPLE_ROBOT_DATA_PREFIX}NAME")
         urdf = os.fspath(urdf)
-        return cls(load_model(urdf), passive, friction=friction, gravity=gravity, source=urdf)
+        return cls(load_model(urdf), passive, friction=friction, gravity=gravity, source=urdf, mass_scale=mass_scale)
 
     def joint(self, name: str) -> Joint:
         """The joint called ``name``."""

@@ -33,7 +33,7 @@ from .tracking import INPUTS, TrackingSettings, TrackingWeights
 TOP_KEYS = ("robot", "horizon", "start", "goal", "bounds", "control", "objective", "solver", "tracking")
 #: The keys of the ``tracking`` section (the feedback gains of uaplan track).
 TRACKING_KEYS = ("state", "control", "final", "rate", "input")
-ROBOT_KEYS = ("urdf", "passive", "friction", "gravity")
+ROBOT_KEYS = ("urdf", "passive", "friction", "gravity", "mass_scale")
 FRAME_GOAL_KEYS = ("frame", "position", "point", "axes", "rest")
 BOUND_KEYS = ("joint", "quantity", "lower", "upper", "urdf_limit")
 #: Bounded quantities: state components, and the active joints' accelerations u and torques tau.
@@ -239,6 +239,33 @@ def read_yaml(path: str, what: str = "task file", limit: int = limits.TASK_FILE_
     return data
 
 
+def rewritten_task(path: str, output: str, robot: Mapping[str, Any] | None = None,
+                   initial: np.ndarray | None = None, horizon: float | None = None) -> str:
+    """The YAML text of the task file ``path`` changed for a file at ``output``: ``robot`` keys
+    replaced (e.g. an identified ``mass_scale`` and ``friction``), ``control.initial`` set to
+    ``initial`` and a free horizon's ``initial`` to ``horizon``, a relative URDF path rebased on
+    ``output``'s folder; the text is validated as a task before it is returned."""
+    import yaml
+
+    data = read_yaml(path)
+    _mapping(data, "", TOP_KEYS)
+    base, target = os.path.dirname(os.path.abspath(path)), os.path.dirname(os.path.abspath(output))
+    robot_spec = dict(_mapping(data.get("robot"), "robot", ROBOT_KEYS))
+    urdf = robot_spec.get("urdf")
+    if isinstance(urdf, str) and not urdf.startswith(EXAMPLE_ROBOT_DATA_PREFIX) and not os.path.isabs(urdf):
+        robot_spec["urdf"] = os.path.relpath(os.path.join(base, urdf), target)
+    robot_spec.update(robot or {})
+    data["robot"] = robot_spec
+    if initial is not None:
+        data["control"] = {**_mapping(data.get("control"), "control"), "initial": [float(v) for v in initial]}
+    if horizon is not None and isinstance(data.get("horizon"), Mapping):
+        data["horizon"] = {**data["horizon"], "initial": float(horizon)}
+    text = (f"# {os.path.basename(output)}: {os.path.basename(path)} rewritten by uaplan\n"
+            + yaml.safe_dump(data, sort_keys=False, default_flow_style=None, width=100))
+    task_from_mapping(yaml.load(text, Loader=_yaml_loader()), target, output)
+    return text
+
+
 def load_task(path: str | os.PathLike) -> Task:
     """Read and validate a YAML task file."""
     if not isinstance(path, (str, os.PathLike)):
@@ -268,14 +295,8 @@ def task_from_mapping(data: Any, base_dir: str = ".", path: str | None = None) -
         passive = [passive]
     if not isinstance(passive, list) or not all(isinstance(p, str) for p in passive):
         raise TaskError("robot.passive", passive, "must be a list of joint names")
-    friction = None
-    if robot_spec.get("friction") is not None:
-        friction_spec = _mapping(robot_spec["friction"], "robot.friction")
-        friction = {}
-        for name, value in friction_spec.items():
-            if not isinstance(name, str):
-                raise TaskError("robot.friction", name, "must map joint names to coefficients")
-            friction[name] = parse_number(value, f"robot.friction.{name}")
+    friction = _joint_numbers(robot_spec, "friction", "coefficients")
+    mass_scale = _joint_numbers(robot_spec, "mass_scale", "factors")
     gravity = None
     if robot_spec.get("gravity") is not None:
         g = robot_spec["gravity"]
@@ -283,7 +304,7 @@ def task_from_mapping(data: Any, base_dir: str = ".", path: str | None = None) -
             raise TaskError("robot.gravity", g, "must be a list of three numbers [m/s^2]")
         gravity = [parse_number(v, f"robot.gravity[{i}]") for i, v in enumerate(g)]
 
-    robot = _load_robot(urdf, passive, friction, gravity)
+    robot = _load_robot(urdf, passive, friction, gravity, mass_scale)
 
     horizon, free_horizon = _horizon(_required(data, "horizon", "horizon"))
 
@@ -351,13 +372,26 @@ def _problem_task_error(error: ProblemError, origins: list[int], passive: list[s
     return TaskError(key, error.value, error.reason)
 
 
-def _load_robot(urdf, passive, friction, gravity) -> Robot:
+def _joint_numbers(robot_spec: Mapping, key: str, what: str) -> dict[str, float] | None:
+    """``robot.friction`` or ``robot.mass_scale``: joint names to numbers (checked by Robot)."""
+    if robot_spec.get(key) is None:
+        return None
+    spec = _mapping(robot_spec[key], f"robot.{key}")
+    numbers = {}
+    for name, value in spec.items():
+        if not isinstance(name, str):
+            raise TaskError(f"robot.{key}", name, f"must map joint names to {what}")
+        numbers[name] = parse_number(value, f"robot.{key}.{name}")
+    return numbers
+
+
+def _load_robot(urdf, passive, friction, gravity, mass_scale=None) -> Robot:
     try:
         model = load_model(urdf)
     except ModelError as e:
         raise TaskError("robot.urdf", urdf, str(e)) from e
     try:
-        return Robot(model, passive, friction=friction, gravity=gravity, source=urdf)
+        return Robot(model, passive, friction=friction, gravity=gravity, source=urdf, mass_scale=mass_scale)
     except ModelError as e:
         raise _task_error(e, "robot", "robot.urdf", urdf) from e
 
