@@ -28,7 +28,8 @@ from conftest import URDF  # noqa: E402
 from uaplan.cli import main  # noqa: E402
 
 BASE = {
-    "robot": {"urdf": os.path.join(URDF, "rr.urdf"), "passive": ["elbow"], "friction": {"elbow": 0.15}},
+    "robot": {"urdf": os.path.join(URDF, "rr.urdf"), "passive": ["elbow"], "friction": {"elbow": 0.15},
+              "mass_scale": {"shoulder": 1.02}},
     "horizon": 2.0,
     "start": {"shoulder": [0, 0], "elbow": ["pi/4", 0]},
     "goal": {"shoulder": [0, 0], "elbow": ["-pi/4", 0]},
@@ -192,6 +193,58 @@ def test_mutated_result_files(saved, tmp_path_factory, capsys, data):
     code = main(["plot", task, str(result), "--out", str(directory / "figs")])
     err = capsys.readouterr().err
     assert_clean_exit(code, err, before, sorted(os.listdir(directory)), started)
+
+
+@pytest.fixture(scope="module")
+def logged(saved, tmp_path_factory):
+    """A run log of the saved plan (a closed-loop trial written by uaplan track --log)."""
+    task, _, raw = saved
+    directory = tmp_path_factory.mktemp("logged")
+    result = directory / "r.npz"
+    result.write_bytes(raw)
+    log = directory / "run.csv"
+    assert main(["track", task, str(result), "--rate", "100", "--trials", "1", "--log", str(log)]) == 0
+    return task, str(result), log.read_text()
+
+
+LOG_MUTATIONS = ["nan", "inf", "", "x", "1e999", "1,2", "-0", "0x10", " ", "\x00"]
+
+
+@settings(max_examples=40, derandomize=True, deadline=None, suppress_health_check=list(HealthCheck))
+@given(data=st.data())
+def test_mutated_run_logs_through_identify(logged, tmp_path_factory, capsys, data):
+    """A run log with a cell, a header name, a line or its bytes changed: uaplan identify exits
+    cleanly, and writes no task on exit 2."""
+    task, result, text = logged
+    lines = text.splitlines()
+    how = data.draw(st.sampled_from(["cell", "header", "drop", "duplicate", "truncate", "bytes"]))
+    row = data.draw(st.integers(1, len(lines) - 1))
+    if how == "cell":
+        cells = lines[row].split(",")
+        cells[data.draw(st.integers(0, len(cells) - 1))] = data.draw(st.sampled_from(LOG_MUTATIONS))
+        lines[row] = ",".join(cells)
+    elif how == "header":
+        names = lines[0].split(",")
+        names[data.draw(st.integers(0, len(names) - 1))] = data.draw(st.sampled_from(["", "t", "x.q", "K.a", "q"]))
+        lines[0] = ",".join(names)
+    elif how == "drop":
+        del lines[row]
+    elif how == "duplicate":
+        lines.insert(row, lines[row])
+    elif how == "truncate":
+        lines = lines[: data.draw(st.integers(0, 4))]
+    blob = ("\n".join(lines) + "\n").encode()
+    if how == "bytes":
+        blob = bytearray(blob)
+        blob[data.draw(st.integers(0, len(blob) - 1))] = data.draw(st.integers(0, 255))
+        blob = bytes(blob)
+    directory = tmp_path_factory.mktemp("fuzz")
+    log = directory / "run.csv"
+    log.write_bytes(blob)
+    before = sorted(os.listdir(directory))
+    started = time.monotonic()
+    code = main(["identify", task, str(log), "--result", result, "-o", str(directory / "identified.yaml")])
+    assert_clean_exit(code, capsys.readouterr().err, before, sorted(os.listdir(directory)), started)
 
 
 # ------------------------------------------------------------------------------------------------

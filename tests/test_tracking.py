@@ -169,7 +169,7 @@ def test_track_writes_gains_and_runs_reproducible_trials(tmp_path, capsys):
     assert uaplan.cli.main(argv) == 0
     first = capsys.readouterr().out
     assert "400 Hz" in first and "closed" in first and (tmp_path / "f" / "tracking.png").exists()
-    assert "closed   worst margin of bound shoulder.velocity" in first
+    assert "closed     worst margin of bound shoulder.velocity" in first
     with np.load(gains) as saved:
         assert saved["t"].shape == (801,) and saved["K"].shape == (801, 1, 4)
     assert uaplan.cli.main(argv) == 0

@@ -36,6 +36,8 @@ from .task import Task, load_task, task_from_mapping
 from .verification import BoundReport, Verification, verify
 from .tracking import Gains, TrackingWeights, load_gains, tracking_gains
 from .closed_loop import ModelUncertainty, simulate_closed_loop
+from .identification import Identification, identify
+from .export import read_run, write_run
 
 __all__ = [
     "BSplineBasis",
@@ -51,6 +53,7 @@ __all__ = [
     "EndPointMap",
     "FourierBasis",
     "FrameGoal",
+    "Identification",
     "FreeHorizon",
     "Gains",
     "Goal",
@@ -85,6 +88,7 @@ __all__ = [
     "Verification",
     "__version__",
     "export_html",
+    "identify",
     "load_gains",
     "load_result",
     "load_task",
@@ -92,8 +96,10 @@ __all__ = [
     "simulate_closed_loop",
     "play",
     "plot_result",
+    "read_run",
     "smooth_plus",
     "task_from_mapping",
     "tracking_gains",
     "verify",
+    "write_run",
 ]

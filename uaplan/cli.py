@@ -103,7 +103,22 @@ def get_argument_parser() -> argparse.ArgumentParser:
     track.add_argument("--plot", metavar="DIR", help="write the trials' funnel plot (tracking.png) into DIR")
     track.add_argument("--html", metavar="FILE", help="write an HTML animation of the plan with the median "
                                                       "closed-loop trial beside it (needs --trials)")
+    track.add_argument("--identify", action="store_true",
+                       help="with --trials: run each robot again after identifying its masses and friction from "
+                            "its closed-loop run and replanning (a third row, 'identified')")
+    track.add_argument("--log", metavar="FILE", help="write the first closed-loop trial as a run log (CSV, the "
+                                                     "columns of uaplan export; needs --trials), for uaplan identify")
     track.set_defaults(run=track_command)
+
+    identify = sub.add_parser("identify", help="fit the link masses and the joint friction to a run's log and "
+                                               "write the task for the identified robot")
+    identify.add_argument("task", help="YAML task file of the run")
+    identify.add_argument("log", help="the run's log: CSV with the columns of uaplan export (t, <joint>.q, "
+                                      "<joint>.dq, <joint>.tau; the torque held to the next row)")
+    identify.add_argument("--result", help="the result the robot ran: the new task starts from its plan "
+                                           "(recommended: replanned from it the motion stays close)")
+    identify.add_argument("--output", "-o", required=True, help="the task file to write (YAML)")
+    identify.set_defaults(run=identify_command)
 
     export = sub.add_parser("export", help="write a planned motion's samples for other tools")
     export.add_argument("task", help="YAML task file the result was planned for")
@@ -381,6 +396,10 @@ def track_command(args: argparse.Namespace) -> int:
     output = None if args.output is None else check_output_file("--output", args.output, inputs)
     if args.plot is not None:
         check_output_directory("--plot", args.plot, ("tracking.png",), inputs)
+    for option, value in (("--log", args.log), ("--identify", args.identify or None)):
+        if value is not None and not args.trials:
+            raise OutputError(option, value, "needs trials: give --trials N")
+    log = None if args.log is None else check_output_file("--log", args.log, inputs)
     if args.html is not None:
         if not args.trials:
             raise OutputError("--html", args.html, "shows a closed-loop trial: give --trials N")
@@ -415,10 +434,17 @@ def track_command(args: argparse.Namespace) -> int:
                 print(f"trial runs {done}/{total}", flush=True)
 
         trials = simulate_closed_loop(task.problem, result, gains, trials=args.trials, error=error, rate=rate,
-                                      seed=args.seed, progress=progress)
+                                      seed=args.seed, progress=progress, identify=args.identify,
+                                      weights=settings.weights)
         if live:
             print()
         print(trials.table(problem=task.problem))
+        if log is not None:
+            from .export import write_run
+
+            first = trials.closed_loop[0]
+            print(f"run log written to {write_run(log, task.problem.robot, first.t, first.x, first.tau)} "
+                  f"(closed-loop trial 0, terminal error {first.terminal_error:.3g})")
         if args.plot is not None:
             from .plots import plot_trials
 
@@ -431,6 +457,25 @@ def track_command(args: argparse.Namespace) -> int:
             print(f"animation written to {export_html(task.problem, result, task.urdf, args.html, median)} "
                   f"(the plan and, in blue, the closed-loop trial of median terminal error "
                   f"{median.terminal_error:.3g})")
+    return EXIT_SUCCESS
+
+
+def identify_command(args: argparse.Namespace) -> int:
+    task = load_task(args.task)
+    inputs = _inputs(task, args.log, *([args.result] if args.result else []))
+    output = check_output_file("--output", args.output, inputs)
+    result = None if args.result is None else _load_result_for(task, args.result)
+    from .export import read_run
+    from .identification import identify
+    from .outputs import write_text_atomically
+    from .task import rewritten_task
+
+    fit = identify(task.problem.robot, *read_run(args.log, task.problem.robot))
+    print(fit.table())
+    text = rewritten_task(task.path or args.task, output, fit.task_keys(task.problem.robot),
+                          None if result is None else result.lam, None if result is None else float(result.t[-1]))
+    print(f"task written to {write_text_atomically(output, text)}"
+          + ("" if result is None else " (control.initial: the plan of the result)"))
     return EXIT_SUCCESS
 
 

@@ -149,6 +149,15 @@ def simulate(problem, lam: np.ndarray, horizon: float, plant: Plant, x0: np.ndar
     return Trial(t, X, taus, error, gains is not None)
 
 
+#: The loops a Monte-Carlo check runs: the plan alone, with the gains, and with the gains after
+#: one identified run and a replan.
+LOOPS = ("open", "closed", "identified")
+
+
+def _loop(closed: bool | str) -> str:
+    return closed if isinstance(closed, str) else ("closed" if closed else "open")
+
+
 @dataclass(frozen=True)
 class MonteCarlo:
     """Open- and closed-loop trials on the same drawn robots."""
@@ -158,21 +167,28 @@ class MonteCarlo:
     error: ModelUncertainty
     rate: float
     seed: int
+    #: Closed loop again on each robot after identifying it from its closed-loop run and
+    #: replanning (:func:`simulate_closed_loop` with ``identify``); empty otherwise.
+    identified: tuple[Trial, ...] = ()
+
+    def trials(self, loop: str) -> tuple[Trial, ...]:
+        """The trials of one loop: ``open``, ``closed`` or ``identified``."""
+        return {"open": self.open_loop, "closed": self.closed_loop, "identified": self.identified}[loop]
 
     @staticmethod
     def _errors(trials) -> np.ndarray:
         return np.array([trial.terminal_error for trial in trials])
 
-    def statistics(self, closed: bool, success: float = 0.05) -> dict[str, float]:
+    def statistics(self, closed: bool | str, success: float = 0.05) -> dict[str, float]:
         """Median, 90th percentile and worst terminal error, and the share of trials below
-        ``success``."""
-        errors = self._errors(self.closed_loop if closed else self.open_loop)
+        ``success``, of the closed (True) or open loop (False) or a loop by name."""
+        errors = self._errors(self.trials(_loop(closed)))
         if errors.size == 0:
             return {}
         return {"median": float(np.median(errors)), "p90": float(np.percentile(errors, 90)),
                 "worst": float(np.max(errors)), "success": float(np.mean(errors <= success))}
 
-    def worst_margins(self, problem, closed: bool) -> dict[str, float]:
+    def worst_margins(self, problem, closed: bool | str) -> dict[str, float]:
         """The smallest margin of every state and torque bound over the trials' ticks (negative:
         crossed by that much); control bounds are not measured (a trial holds torques)."""
         from .constraints import StateBound, TorqueBound
@@ -182,7 +198,7 @@ class MonteCarlo:
             if not isinstance(bound, (StateBound, TorqueBound)):
                 continue
             margins = []
-            for trial in (self.closed_loop if closed else self.open_loop):
+            for trial in self.trials(_loop(closed)):
                 finite = np.all(np.isfinite(trial.x[:-1]), axis=1) & np.all(np.isfinite(trial.tau), axis=1)
                 x, tau = trial.x[:-1][finite], trial.tau[finite]
                 if len(x):
@@ -192,28 +208,36 @@ class MonteCarlo:
 
     def table(self, success: float = 0.05, problem=None) -> str:
         """A terminal table of both loops (with ``problem``, each bound's worst margin too)."""
-        lines = [f"{len(self.open_loop)} trials, mass +-{self.error.mass:g}, friction +-{self.error.friction:g}, "
+        count = max(len(self.open_loop), len(self.closed_loop))
+        lines = [f"{count} trials, mass +-{self.error.mass:g}, friction +-{self.error.friction:g}, "
                  f"start +-{self.error.start:g}, torques held at {self.rate:g} Hz (seed {self.seed})",
-                 f"{'loop':8s} {'median':>10s} {'p90':>10s} {'worst':>10s} {'error <= ' + format(success, 'g'):>14s}"]
-        for name, closed in (("open", False), ("closed", True)):
-            s = self.statistics(closed, success)
+                 f"{'loop':10s} {'median':>8s} {'p90':>10s} {'worst':>10s} {'error <= ' + format(success, 'g'):>14s}"]
+        for name in LOOPS:
+            s = self.statistics(name, success)
             if s:
-                lines.append(f"{name:8s} {s['median']:10.3g} {s['p90']:10.3g} {s['worst']:10.3g} "
+                lines.append(f"{name:10s} {s['median']:8.3g} {s['p90']:10.3g} {s['worst']:10.3g} "
                              f"{100 * s['success']:13.0f}%")
-        if problem is not None and self.closed_loop:
-            for closed, name in ((False, "open"), (True, "closed")):
-                if closed or self.open_loop:
-                    for label, margin in self.worst_margins(problem, closed).items():
-                        lines.append(f"{name:8s} worst margin of bound {label}: {margin:+.4g}")
+        if problem is not None:
+            for name in LOOPS:
+                if self.trials(name):
+                    for label, margin in self.worst_margins(problem, name).items():
+                        lines.append(f"{name:10s} worst margin of bound {label}: {margin:+.4g}")
         return "\n".join(lines)
 
 
 def simulate_closed_loop(problem, result, gains, trials: int = 100, error: ModelUncertainty | None = None,
                          rate: float = 1000.0, seed: int = 0, open_loop: bool = True, substeps: int = 4,
-                         progress: Callable[[int, int], object] | None = None) -> MonteCarlo:
+                         progress: Callable[[int, int], object] | None = None, identify: bool = False,
+                         weights=None) -> MonteCarlo:
     """Monte-Carlo trials of the true robot around a plan, closed loop with ``gains`` (from
     :func:`uaplan.tracking.tracking_gains`) and, with ``open_loop``, open loop on the same
-    robots; ``progress(done, total)`` after every trial."""
+    robots; ``progress(done, total)`` after every trial.
+
+    With ``identify`` each robot runs once more: its masses and friction are identified from
+    its closed-loop run (:func:`uaplan.identify`), the plan is replanned on that model from the
+    plan it ran, gains (``weights``, ``rate`` and the input of ``gains``) are computed along the
+    new plan, and it runs closed loop from a new start error (:attr:`MonteCarlo.identified`).
+    """
     validation.integer("trials", trials, 1, limits.TRIALS)
     validation.number("rate", rate, 1.0, limits.CONTROL_RATE)
     validation.integer("substeps", substeps, 1, 64)
@@ -222,8 +246,9 @@ def simulate_closed_loop(problem, result, gains, trials: int = 100, error: Model
     horizon = float(result.t[-1])
     robot = problem.robot
     runs: dict[bool, list[Trial]] = {False: [], True: []}
+    identified: list[Trial] = []
     modes = (False, True) if open_loop else (True,)
-    total = trials * len(modes)
+    total = trials * (len(modes) + bool(identify))
     for i in range(trials):
         for closed in modes:
             plant, x0 = draw(robot, problem.start, error, np.random.default_rng([seed, i]))
@@ -231,4 +256,36 @@ def simulate_closed_loop(problem, result, gains, trials: int = 100, error: Model
                                          substeps))
             if progress is not None:
                 progress(sum(len(v) for v in runs.values()), total)
-    return MonteCarlo(tuple(runs[False]), tuple(runs[True]), error, float(rate), int(seed))
+        if identify:
+            x0 = np.asarray(problem.start, float) + error.start * np.random.default_rng([seed, i, 1]).uniform(
+                -1.0, 1.0, robot.state_dim)
+            identified.append(_identified_run(problem, result, runs[True][-1], plant, x0, gains.input, weights,
+                                              rate, substeps))
+            if progress is not None:
+                progress(sum(len(v) for v in runs.values()) + len(identified), total)
+    return MonteCarlo(tuple(runs[False]), tuple(runs[True]), error, float(rate), int(seed), tuple(identified))
+
+
+def _identified_run(problem, result, first: Trial, plant: Plant, x0: np.ndarray, input: str, weights, rate: float,
+                    substeps: int) -> Trial:
+    """The second run on ``plant``: identified from ``first``, replanned, tracked (a failed
+    identification or replan is a trial that did not arrive: terminal error inf)."""
+    from .errors import UaplanError
+    from .identification import identify
+    from .restarts import plan
+    from .tracking import tracking_gains
+
+    failed = Trial(first.t, np.full_like(first.x, np.nan), np.full_like(first.tau, np.nan), np.inf, True)
+    finite = int(np.argmin(np.all(np.isfinite(first.x), axis=1))) if not first.finite else len(first.t)
+    if finite < 3:
+        return failed
+    try:
+        fit = identify(problem.robot, first.t[:finite], first.x[:finite], first.tau[:finite - 1])
+        replanned = fit.problem(problem, result)
+        again = plan(replanned)
+        if not again.success:
+            return failed
+        gains = tracking_gains(replanned, again, rate, weights, input)
+    except UaplanError:
+        return failed
+    return simulate(replanned, again.lam, float(again.t[-1]), plant, x0, gains, rate, substeps)
