@@ -191,8 +191,12 @@ def test_uaplan_identify_writes_the_task_of_the_identified_robot(tmp_path, capsy
     result, log, out = tmp_path / "plan.npz", tmp_path / "run.csv", tmp_path / "sub" / "identified.yaml"
     out.parent.mkdir()
     assert uaplan.cli.main(["solve", str(task), "-o", str(result), "--quiet"]) == 0
-    assert uaplan.cli.main(["track", str(task), str(result), "--trials", "1", "--log", str(log)]) == 0
-    capsys.readouterr()
+    argv = ["track", str(task), str(result), "--trials", "1", "--log", str(log), "--identify", "--plot",
+            str(tmp_path / "figures")]
+    assert uaplan.cli.main(argv) == 0
+    printed = capsys.readouterr().out
+    assert "identified " in printed and "run log written" in printed
+    assert (tmp_path / "figures" / "tracking.png").stat().st_size > 0
     # the output may not replace an input, and nothing is written then
     assert uaplan.cli.main(["identify", str(task), str(log), "-o", str(log)]) == 2
     assert "--output" in capsys.readouterr().err

@@ -229,8 +229,9 @@ def plot_result(problem: Problem, result, out_dir: str) -> list[str]:
 
 
 def plot_trials(problem: Problem, gains, trials, out_dir: str, name: str = "tracking.png") -> str:
-    """The Monte-Carlo trials around the plan, a funnel per state: every closed-loop trial (and
-    the open-loop ones, faint) against the reference, from :func:`uaplan.closed_loop.simulate_closed_loop`."""
+    """The Monte-Carlo trials around the plan, a funnel per state: every closed-loop trial (the
+    open-loop ones faint, those after identification green) against the reference, from
+    :func:`uaplan.closed_loop.simulate_closed_loop`."""
     out_dir = check_output_directory("out_dir", out_dir, (name,))
     os.makedirs(out_dir, exist_ok=True)
     plt = _pyplot()
@@ -245,11 +246,15 @@ def plot_trials(problem: Problem, gains, trials, out_dir: str, name: str = "trac
             ax.plot(trial.t, trial.x[:, i], color="C1", alpha=0.15, linewidth=0.7)
         for trial in trials.closed_loop:
             ax.plot(trial.t, trial.x[:, i], color="C0", alpha=0.35, linewidth=0.7)
+        for trial in getattr(trials, "identified", ()):
+            ax.plot(trial.t, trial.x[:, i], color="C2", alpha=0.5, linewidth=0.7)
         ax.plot(gains.t, gains.x[:, i], color="k", linewidth=1.2)
         low, high = gains.x[:, i].min() - 0.5 * span[i], gains.x[:, i].max() + 0.5 * span[i]
         ax.set_ylim(low, high)  # an open-loop trial that runs away does not flatten the funnel
     _label_state_axes(axes, labels)
+    identified = len(getattr(trials, "identified", ()))
     axes.flat[0].set_title(f"plan (black), closed loop (blue, {len(trials.closed_loop)}), open loop (orange, "
-                           f"{len(trials.open_loop)})", fontsize=9)
+                           f"{len(trials.open_loop)})" + (f", after identification (green, {identified})"
+                                                           if identified else ""), fontsize=9)
     fig.tight_layout()
     return _save(fig, out_dir, name)
