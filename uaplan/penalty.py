@@ -17,7 +17,6 @@ from __future__ import annotations
 from typing import Sequence
 
 import numpy as np
-from scipy.special import expit
 
 from .constraints import SOURCES, Bound, Constraint
 from .errors import ProblemError
@@ -26,7 +25,8 @@ from .errors import ProblemError
 def smooth_plus(y: np.ndarray, beta: float) -> tuple[np.ndarray, np.ndarray]:
     """p(y, beta) of Eq. (10) and its derivative dp/dy, overflow-free."""
     by = beta * np.asarray(y, float)
-    return np.logaddexp(0.0, by) / beta, expit(by)
+    e = np.exp(-np.abs(by))  # the logistic function from the side where exp cannot overflow
+    return np.logaddexp(0.0, by) / beta, np.where(by >= 0.0, 1.0 / (1.0 + e), e / (1.0 + e))
 
 
 class Penalty:
