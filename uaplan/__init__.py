@@ -14,30 +14,118 @@ state bounds as an extra state driven by a smooth plus function, and the iterati
 
 __version__ = "0.1.0"
 
-from .bases import BSplineBasis, ControlBasis, FourierBasis, LegendreBasis
-from .constraints import Bound, Constraint, ControlBound, StateBound, TorqueBound
-from .control_system import ControlSystem
-from .costs import ControlEffort, Duration, RunningCost, StateSquared, TorqueEffort
-from .end_point_map import EndPointMap, Trajectory
-from .errors import (ControllabilityError, ModelError, OutputError, ProblemError, ResultFileError, TaskError,
-                     UaplanError)
-from .planner import ImbalancedJacobianPlanner, Iteration
-from .restarts import plan
-from .problem import Problem, SolverSettings
-from .playback import export_html, play
-from .goals import FrameGoal, Goal, StateGoal
-from .horizon import FreeHorizon
-from .objective import Objective
-from .penalty import Penalty, smooth_plus
-from .plots import plot_result
-from .result import PlanResult, SavedResult, Status, load_result
-from .robot import Joint, Robot
-from .task import Task, load_task, task_from_mapping
-from .verification import BoundReport, Verification, verify
-from .tracking import Gains, TrackingWeights, load_gains, tracking_gains
-from .closed_loop import ModelUncertainty, simulate_closed_loop
-from .identification import Identification, identify
-from .export import read_run, write_run
+import importlib
+import importlib.util
+from typing import TYPE_CHECKING
+
+#: Where each public name lives. Importing uaplan imports none of them: each module is imported on
+#: first use (PEP 562), so ``uaplan --help`` and ``uaplan check`` do not pay for what they do not
+#: use (docs/contributing.md, "Imports").
+_HOMES = {
+    "BSplineBasis": "bases",
+    "ControlBasis": "bases",
+    "FourierBasis": "bases",
+    "LegendreBasis": "bases",
+    "Bound": "constraints",
+    "Constraint": "constraints",
+    "ControlBound": "constraints",
+    "StateBound": "constraints",
+    "TorqueBound": "constraints",
+    "ControlSystem": "control_system",
+    "ControlEffort": "costs",
+    "Duration": "costs",
+    "RunningCost": "costs",
+    "StateSquared": "costs",
+    "TorqueEffort": "costs",
+    "EndPointMap": "end_point_map",
+    "Trajectory": "end_point_map",
+    "ControllabilityError": "errors",
+    "ModelError": "errors",
+    "OutputError": "errors",
+    "ProblemError": "errors",
+    "ResultFileError": "errors",
+    "TaskError": "errors",
+    "UaplanError": "errors",
+    "ImbalancedJacobianPlanner": "planner",
+    "Iteration": "planner",
+    "plan": "restarts",
+    "Problem": "problem",
+    "SolverSettings": "problem",
+    "export_html": "playback",
+    "play": "playback",
+    "FrameGoal": "goals",
+    "Goal": "goals",
+    "StateGoal": "goals",
+    "FreeHorizon": "horizon",
+    "Objective": "objective",
+    "Penalty": "penalty",
+    "smooth_plus": "penalty",
+    "plot_result": "plots",
+    "PlanResult": "result",
+    "SavedResult": "result",
+    "Status": "result",
+    "load_result": "result",
+    "Joint": "robot",
+    "Robot": "robot",
+    "Task": "task",
+    "load_task": "task",
+    "task_from_mapping": "task",
+    "BoundReport": "verification",
+    "Verification": "verification",
+    "verify": "verification",
+    "Gains": "tracking",
+    "TrackingWeights": "tracking",
+    "load_gains": "tracking",
+    "tracking_gains": "tracking",
+    "ModelUncertainty": "closed_loop",
+    "simulate_closed_loop": "closed_loop",
+    "Identification": "identification",
+    "identify": "identification",
+    "read_run": "export",
+    "write_run": "export",
+}
+
+
+def __getattr__(name: str):
+    home = _HOMES.get(name)
+    if home is None:
+        if not name.startswith("_") and importlib.util.find_spec(f"{__name__}.{name}") is not None:
+            return importlib.import_module(f".{name}", __name__)  # a submodule: uaplan.robot
+        raise AttributeError(f"module 'uaplan' has no attribute {name!r}")
+    value = getattr(importlib.import_module(f".{home}", __name__), name)
+    globals()[name] = value  # the next access is a plain lookup
+    return value
+
+
+def __dir__():
+    return sorted(set(globals()) | set(_HOMES))
+
+
+if TYPE_CHECKING:  # what a type checker and an editor see
+    from .bases import BSplineBasis, ControlBasis, FourierBasis, LegendreBasis  # noqa: F401
+    from .constraints import Bound, Constraint, ControlBound, StateBound, TorqueBound  # noqa: F401
+    from .control_system import ControlSystem  # noqa: F401
+    from .costs import ControlEffort, Duration, RunningCost, StateSquared, TorqueEffort  # noqa: F401
+    from .end_point_map import EndPointMap, Trajectory  # noqa: F401
+    from .errors import (ControllabilityError, ModelError, OutputError, ProblemError,  # noqa: F401
+                         ResultFileError, TaskError, UaplanError)
+    from .planner import ImbalancedJacobianPlanner, Iteration  # noqa: F401
+    from .restarts import plan  # noqa: F401
+    from .problem import Problem, SolverSettings  # noqa: F401
+    from .playback import export_html, play  # noqa: F401
+    from .goals import FrameGoal, Goal, StateGoal  # noqa: F401
+    from .horizon import FreeHorizon  # noqa: F401
+    from .objective import Objective  # noqa: F401
+    from .penalty import Penalty, smooth_plus  # noqa: F401
+    from .plots import plot_result  # noqa: F401
+    from .result import PlanResult, SavedResult, Status, load_result  # noqa: F401
+    from .robot import Joint, Robot  # noqa: F401
+    from .task import Task, load_task, task_from_mapping  # noqa: F401
+    from .verification import BoundReport, Verification, verify  # noqa: F401
+    from .tracking import Gains, TrackingWeights, load_gains, tracking_gains  # noqa: F401
+    from .closed_loop import ModelUncertainty, simulate_closed_loop  # noqa: F401
+    from .identification import Identification, identify  # noqa: F401
+    from .export import read_run, write_run  # noqa: F401
 
 __all__ = [
     "BSplineBasis",

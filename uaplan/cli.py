@@ -21,20 +21,20 @@ import os
 import signal
 import sys
 import threading
-from typing import Sequence
-
-import numpy as np
+from typing import TYPE_CHECKING, Sequence
 
 from . import __version__
 from . import limits
 from .errors import ModelError, OutputError, ResultFileError, UaplanError, shorten
 from .outputs import check_output_directory, check_output_file, write_atomically
-from .controllability import check_gram_rank, gram_rank
-from .iteration import Iteration
-from .restarts import plan
-from .result import load_result
-from .robot import EXAMPLE_ROBOT_DATA_PREFIX
-from .task import Task, load_task
+
+if TYPE_CHECKING:
+    from .iteration import Iteration
+    from .task import Task
+
+# Nothing heavy is imported here: numpy, Pinocchio, the planner and the task loader are imported
+# by the commands that use them (docs/contributing.md, "Imports"); ``uaplan --help`` and a bad
+# argument cost the interpreter and argparse only.
 
 EXIT_SUCCESS, EXIT_FAILURE, EXIT_BAD_INPUT = 0, 1, 2
 #: Exit status after Ctrl-C (128 + SIGINT) and after SIGTERM (128 + SIGTERM).
@@ -230,8 +230,16 @@ class Progress:
             self._open = False
 
 
+def load_task(path: str) -> "Task":
+    from .task import load_task
+
+    return load_task(path)
+
+
 def _inputs(task: Task, *others: str) -> list[str]:
     """The files a command reads: its task file, the URDF (when it is a file), and ``others``."""
+    from .robot import EXAMPLE_ROBOT_DATA_PREFIX
+
     paths = [task.path or "", *others]
     if not task.urdf.startswith(EXAMPLE_ROBOT_DATA_PREFIX):
         paths.append(task.urdf)
@@ -240,6 +248,10 @@ def _inputs(task: Task, *others: str) -> list[str]:
 
 def _load_result_for(task: Task, path: str):
     """The result file, refused unless it was planned for this task and holds a finite motion."""
+    import numpy as np
+
+    from .result import load_result
+
     result = load_result(path)
     problem = task.problem
     robot = problem.robot
@@ -259,6 +271,8 @@ def _load_result_for(task: Task, path: str):
 
 
 def describe(task: Task) -> str:
+    import numpy as np
+
     """The robot, state layout and bounds of a task, for a terminal."""
     problem = task.problem
     robot = problem.robot
@@ -295,6 +309,10 @@ def describe(task: Task) -> str:
 
 # ------------------------------------------------------------------------------------------------
 def check_command(args: argparse.Namespace) -> int:
+    import numpy as np
+
+    from .controllability import check_gram_rank, gram_rank
+
     task = load_task(args.task)
     problem = task.problem
     print(describe(task))
@@ -317,6 +335,10 @@ def check_command(args: argparse.Namespace) -> int:
 
 
 def solve_command(args: argparse.Namespace) -> int:
+    import numpy as np
+
+    from .restarts import plan
+
     task = load_task(args.task)
     problem = task.problem
     inputs = _inputs(task)
@@ -391,6 +413,8 @@ def play_command(args: argparse.Namespace) -> int:
 
 
 def track_command(args: argparse.Namespace) -> int:
+    import numpy as np
+
     task = load_task(args.task)
     inputs = _inputs(task, args.result)
     output = None if args.output is None else check_output_file("--output", args.output, inputs)

@@ -24,7 +24,7 @@ import numpy as np
 from .errors import UaplanError, shorten
 
 try:
-    from . import _kernel  # type: ignore[attr-defined]  # the compiled module has no stubs
+    from . import _kernel  # type: ignore[attr-defined,unused-ignore]  # the compiled module has no stubs
 except ImportError:  # built without the compiled kernel
     _kernel = None
 
