@@ -2,13 +2,22 @@
 
 The kernel (``uaplan/cpp/``, one file per concept) needs only Pinocchio's headers, which the
 ``pin`` wheel ships, plus Eigen's (``cmeel-eigen``) and pybind11: all are build requirements.
-If they cannot be found or the compiler fails, uaplan installs without the kernel and runs its
-Python reference kernel.
+Pinocchio's algorithms come precompiled from the wheel's ``libpinocchio_default`` (declared
+``extern`` by ``PINOCCHIO_ENABLE_TEMPLATE_INSTANTIATION``) when the wheel has it, which cuts the
+build from minutes to about a minute; the files compile side by side.
+
+If the headers cannot be found or the compiler fails, uaplan installs without the kernel and
+runs its Python reference kernel, unless ``UAPLAN_REQUIRE_KERNEL=1``, which makes the install
+fail instead.  Either way the build writes its outcome to ``uaplan/_kernel_build.json`` beside
+the package (pip hides a build's output), and ``uaplan check`` prints it.
 """
 
 import glob
+import json
 import os
 import sys
+import time
+import types
 import warnings
 
 from setuptools import Extension, setup
@@ -22,52 +31,85 @@ DEFINES = [
 ]
 
 
-def _include_dirs():
+def _pinocchio():
+    """(include dirs, the folder of libpinocchio_default or None) of the pin wheel, or None."""
     for entry in sys.path:
-        prefix = os.path.join(entry, "cmeel.prefix", "include")
-        if os.path.isdir(os.path.join(prefix, "pinocchio")) and os.path.isdir(os.path.join(prefix, "eigen3")):
+        prefix = os.path.join(entry, "cmeel.prefix")
+        include = os.path.join(prefix, "include")
+        if os.path.isdir(os.path.join(include, "pinocchio")) and os.path.isdir(os.path.join(include, "eigen3")):
             try:
                 import pybind11
             except ImportError:
                 return None
-            return [prefix, os.path.join(prefix, "eigen3"), pybind11.get_include()]
+            lib = os.path.join(prefix, "lib")
+            has_lib = glob.glob(os.path.join(lib, "libpinocchio_default.so*"))
+            return [include, os.path.join(include, "eigen3"), pybind11.get_include()], (lib if has_lib else None)
     return None
 
 
+def _required() -> bool:
+    return os.environ.get("UAPLAN_REQUIRE_KERNEL", "") not in ("", "0")
+
+
 class OptionalBuildExt(build_ext):
-    """Build the kernel when possible; otherwise warn and install the pure-Python package."""
+    """Build the kernel when possible; otherwise warn (or, required, fail) and record why."""
 
     def run(self):
+        started = time.time()
         if os.environ.get("UAPLAN_NO_KERNEL"):
-            return
-        include = _include_dirs()
-        if include is None:
-            warnings.warn("uaplan: Pinocchio/Eigen headers or pybind11 not found; building without the compiled kernel")
-            return
+            return self._record("skipped", "UAPLAN_NO_KERNEL is set", started)
+        found = _pinocchio()
+        if found is None:
+            return self._failed("Pinocchio/Eigen headers or pybind11 not found", started)
+        include, lib = found
         for extension in self.extensions:
             extension.include_dirs.extend(include)
+            if lib is not None:  # Pinocchio's algorithms from the wheel's library, not compiled again
+                extension.define_macros.append(("PINOCCHIO_ENABLE_TEMPLATE_INSTANTIATION", None))
+                extension.library_dirs.append(lib)
+                extension.runtime_library_dirs.append(lib)
+                extension.libraries.append("pinocchio_default")
         try:
             super().run()
-        except Exception as e:  # a failed build must not fail the install
-            warnings.warn(f"uaplan: the compiled kernel could not be built ({e}); using the Python kernel")
-
-    def build_extension(self, ext):
-        try:
-            super().build_extension(ext)
         except Exception as e:
-            warnings.warn(f"uaplan: the compiled kernel could not be built ({e}); using the Python kernel")
+            return self._failed(f"{type(e).__name__}: {e}", started)
+        return self._record("built", "libpinocchio_default linked" if lib else "Pinocchio instantiated in the kernel",
+                            started)
+
+    def build_extensions(self):
+        """The kernel's files compiled side by side, one job per core (UAPLAN_BUILD_JOBS=N to
+        choose): pybind11's parallel compile, bound to this compiler (its global install misses
+        the compiler classes of setuptools >= 80)."""
+        try:
+            from pybind11.setup_helpers import ParallelCompile
+        except ImportError:
+            pass
+        else:
+            self.compiler.compile = types.MethodType(ParallelCompile("UAPLAN_BUILD_JOBS", default=0).function(),
+                                                     self.compiler)
+        super().build_extensions()  # a failure reaches run(), which reports it
+
+    def _failed(self, reason: str, started: float):
+        self._record("failed", reason, started)
+        if _required():
+            raise RuntimeError(f"uaplan: the compiled kernel could not be built ({reason}) and UAPLAN_REQUIRE_KERNEL "
+                               "is set")
+        warnings.warn(f"uaplan: the compiled kernel could not be built ({reason}); using the Python kernel")
+
+    def _record(self, outcome: str, reason: str, started: float):
+        """uaplan/_kernel_build.json beside the built module (in the source tree for --inplace)."""
+        target = os.path.join(os.path.dirname(self.get_ext_fullpath("uaplan._kernel")), "_kernel_build.json")
+        os.makedirs(os.path.dirname(target), exist_ok=True)
+        record = {"outcome": outcome, "reason": reason[:2000], "seconds": round(time.time() - started, 1),
+                  "date": time.strftime("%Y-%m-%d %H:%M:%S"), "compiler": os.environ.get("CXX", "c++"),
+                  "python": sys.version.split()[0]}
+        with open(target, "w") as f:
+            json.dump(record, f, indent=1)
 
 
 #: The kernel's sources, one file per concept named after its Python twin (uaplan/cpp/).
 SOURCES = sorted(glob.glob(os.path.join("uaplan", "cpp", "*.cpp")))
 HEADERS = sorted(glob.glob(os.path.join("uaplan", "cpp", "*.hpp")))
-
-try:  # compile the files side by side (one job per core; UAPLAN_BUILD_JOBS=N to choose)
-    from pybind11.setup_helpers import ParallelCompile
-
-    ParallelCompile("UAPLAN_BUILD_JOBS", default=0).install()
-except ImportError:  # without pybind11 there is no kernel to build
-    pass
 
 setup(
     ext_modules=[
@@ -76,7 +118,7 @@ setup(
             SOURCES,
             depends=HEADERS,
             define_macros=DEFINES,
-            extra_compile_args=["-std=c++17", "-O3", "-DNDEBUG", "-fvisibility=hidden"],
+            extra_compile_args=["-std=c++17", "-O3", "-DNDEBUG", "-fvisibility=hidden", "-g0"],
             language="c++",
         )
     ],

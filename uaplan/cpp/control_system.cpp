@@ -8,6 +8,12 @@
 
 namespace uaplan {
 
+// Pinocchio's algorithms are called on Eigen::Ref<const VectorXd>: that is the argument type
+// libpinocchio_default instantiates them for, so with PINOCCHIO_ENABLE_TEMPLATE_INSTANTIATION
+// (setup.py) the compiler takes them from the library instead of instantiating them here; this
+// file's build time falls from about four minutes to well under one.
+using ConstRef = Eigen::Ref<const Eigen::VectorXd>;
+
 struct ControlSystem::Model {
   pinocchio::Model model;
   pinocchio::Data data;
@@ -104,9 +110,9 @@ void ControlSystem::dynamics(const Vector& x, const Vector& u, Vector& dx, bool 
   }
   p.acc.setZero();
   for (Index k = 0; k < m_; ++k) p.acc[idx_a[k]] = u[k];
-  pinocchio::crba(p.model, data, p.q);
+  pinocchio::crba(p.model, data, ConstRef(p.q));
   data.M.triangularView<Eigen::StrictlyLower>() = data.M.transpose().triangularView<Eigen::StrictlyLower>();
-  const Vector& h = pinocchio::rnea(p.model, data, p.q, p.v, p.acc);  // data.tau
+  const Vector& h = pinocchio::rnea(p.model, data, ConstRef(p.q), ConstRef(p.v), ConstRef(p.acc));  // data.tau
   for (Index r = 0; r < nb_; ++r) {
     for (Index c = 0; c < nb_; ++c) p.Mbb(r, c) = data.M(idx_b[r], idx_b[c]);
     for (Index c = 0; c < m_; ++c) p.Mba(r, c) = data.M(idx_b[r], idx_a[c]);
@@ -135,7 +141,7 @@ void ControlSystem::dynamics(const Vector& x, const Vector& u, Vector& dx, bool 
   }
   if (!jacobian) return;
   for (Index k = 0; k < nb_; ++k) p.acc[idx_b[k]] = ddq_b[k];
-  pinocchio::computeRNEADerivatives(p.model, data, p.q, p.v, p.acc);
+  pinocchio::computeRNEADerivatives(p.model, data, ConstRef(p.q), ConstRef(p.v), ConstRef(p.acc));
   for (Index r = 0; r < nb_; ++r) {
     for (Index c = 0; c < nv_; ++c) {
       p.R(r, c) = data.dtau_dq(idx_b[r], c);
