@@ -313,9 +313,13 @@ def check_command(args: argparse.Namespace) -> int:
 
     from .controllability import check_gram_rank, gram_rank
 
+    from .kernel import describe as kernel, warn_once
+
     task = load_task(args.task)
     problem = task.problem
     print(describe(task))
+    print(f"kernel: {kernel()}")
+    warn_once(sys.stderr)
     trajectory = problem.end_point_map()(np.asarray(problem.initial, float), jacobian=True)
     if not trajectory.finite:
         print("controllability: the motion for lambda0 is not finite; choose a smaller control.initial")
@@ -357,9 +361,13 @@ def solve_command(args: argparse.Namespace) -> int:
         from .playback import geometry_models
 
         geometry_models(task.urdf)  # a missing mesh is refused now, not after the plan is written
+    from .kernel import describe as kernel, warn_once
+
+    warn_once(sys.stderr)
     progress = None
     if not args.quiet:
         print(describe(task), flush=True)
+        print(f"kernel: {kernel()}", flush=True)
         progress = Progress(restarts=args.restarts, free_horizon=problem.free_horizon is not None)
     result = plan(problem, callback=progress, restarts=args.restarts, seed=args.seed)
     if progress is not None:

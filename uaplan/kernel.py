@@ -81,6 +81,47 @@ def basis_code(basis) -> tuple[int, list[float]] | None:
     return int(_kernel.BASIS_KINDS[spec[0]]), list(spec[1])
 
 
+def build_record() -> dict | None:
+    """What the install's kernel build recorded (setup.py writes ``_kernel_build.json``: outcome
+    built, failed or skipped, the reason, its seconds and date), or None without a record."""
+    import json
+    import os
+
+    path = os.path.join(os.path.dirname(os.path.abspath(__file__)), "_kernel_build.json")
+    try:
+        with open(path) as f:
+            record = json.load(f)
+    except (OSError, ValueError):
+        return None
+    return record if isinstance(record, dict) else None
+
+
+def describe() -> str:
+    """One line: the kernel ``auto`` runs and, from the build record, why."""
+    record = build_record() or {}
+    built = (f"built in {record['seconds']:g} s on {record.get('date', '?')}"
+             if record.get("outcome") == "built" and isinstance(record.get("seconds"), (int, float)) else "")
+    if _kernel is not None:
+        return "compiled (uaplan._kernel" + (f", {built}" if built else "") + ")"
+    reason = {"failed": f"its build failed: {str(record.get('reason', ''))[:300]}",
+              "skipped": "its build was skipped (UAPLAN_NO_KERNEL)",
+              "built": f"it was built ({built}) but does not load or does not match these sources"}.get(
+        str(record.get("outcome")), "it is not installed (no build record)")
+    return f"python: the compiled kernel is not used, {reason}; plans run 5-20x slower (reinstall uaplan)"
+
+
+_warned = False
+
+
+def warn_once(stream) -> None:
+    """Write the Python-fallback line to ``stream`` the first time it is asked, when the compiled
+    kernel is not there (``uaplan solve`` and ``check`` ask before planning)."""
+    global _warned
+    if _kernel is None and not _warned:
+        _warned = True
+        stream.write(f"uaplan: warning: kernel {describe()}\n")
+
+
 def compiled_available() -> bool:
     """Whether the compiled kernel was built."""
     return _kernel is not None
