@@ -214,3 +214,14 @@ def test_uaplan_identify_writes_the_task_of_the_identified_robot(tmp_path, capsy
     assert again.problem.fingerprint() != uaplan.load_task(str(task)).problem.fingerprint()
     replanned = uaplan.plan(again.problem)
     assert replanned.success and replanned.iterations < 15
+
+
+def test_a_parameter_the_run_does_not_excite_keeps_the_models_value():
+    """A run that never moves: no velocity, so no friction is seen; it stays the model's with an
+    infinite error, and the fit of the rest is not singular."""
+    robot = _task("rr_friction.yaml").problem.robot
+    t = np.linspace(0.0, 0.1, 11)
+    x = np.zeros((11, robot.state_dim))
+    fit = identify(robot, t, x, np.zeros((10, robot.m)))
+    np.testing.assert_array_equal(fit.friction, robot.damping)
+    assert np.all(np.isinf(fit.friction_error)) and np.all(np.isfinite(fit.mass_scale))

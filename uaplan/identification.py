@@ -41,8 +41,9 @@ class Identification:
         joints: The joint names, in model order: body i is the one joint i moves.
         mass_scale: Each body's mass and inertia factor against the model (its current one).
         friction: Each joint's viscous coefficient [N s/m or N m s/rad].
-        mass_scale_error: Standard errors of ``mass_scale``.
-        friction_error: Standard errors of ``friction``.
+        mass_scale_error: Standard errors of ``mass_scale`` (inf: the run does not excite it,
+            and it keeps the model's value).
+        friction_error: Standard errors of ``friction`` (likewise).
         residual: RMS of the torque residual after the fit [N or N m].
         samples: The ticks used.
     """
@@ -157,16 +158,18 @@ def identify(robot, t: np.ndarray, x: np.ndarray, tau: np.ndarray) -> Identifica
         weights.append(np.full(nv, dt[k]))
     Y, r, w = np.concatenate(rows), np.concatenate(rhs), np.sqrt(np.concatenate(weights))
     Yw, rw = Y * w[:, None], r * w
-    # columns scaled to unit norm, and a ridge far below the data: a parameter the run does not
-    # excite stays at the model's value instead of making the fit singular
+    # columns scaled to unit norm, and a ridge far below the data; a parameter the run does not
+    # excite (its column below 1e-8 of the largest) keeps the model's value, its error inf
     norms = np.linalg.norm(Yw, axis=0)
-    norms[norms == 0] = 1.0
-    Ys = Yw / norms
-    H = Ys.T @ Ys + 1e-10 * np.eye(nb + nv)
-    delta = np.linalg.solve(H, Ys.T @ rw) / norms
+    excited = norms > 1e-8 * max(float(norms.max()), np.finfo(float).tiny)
+    Ys = Yw[:, excited] / norms[excited]
+    H = Ys.T @ Ys + 1e-10 * np.eye(Ys.shape[1])
+    delta = np.zeros(nb + nv)
+    delta[excited] = np.linalg.solve(H, Ys.T @ rw) / norms[excited]
     residual = r - Y @ delta
-    dof = max(Y.shape[0] - (nb + nv), 1)
+    dof = max(Y.shape[0] - int(excited.sum()), 1)
     sigma2 = float(np.sum((residual * w) ** 2) / dof)
-    spread = np.sqrt(np.maximum(np.diag(np.linalg.inv(H)), 0.0) * sigma2) / norms
+    spread = np.full(nb + nv, np.inf)
+    spread[excited] = np.sqrt(np.maximum(np.diag(np.linalg.inv(H)), 0.0) * sigma2) / norms[excited]
     return Identification(tuple(robot.joint_names), 1.0 + delta[:nb], robot.damping + delta[nb:],
                           spread[:nb], spread[nb:], float(np.sqrt(np.mean(residual ** 2))), N)
