@@ -207,7 +207,7 @@ class MonteCarlo:
         return out
 
     def table(self, success: float = 0.05, problem=None) -> str:
-        """A terminal table of both loops (with ``problem``, each bound's worst margin too)."""
+        """A terminal table of every loop run (with ``problem``, each bound's worst margin too)."""
         count = max(len(self.open_loop), len(self.closed_loop))
         lines = [f"{count} trials, mass +-{self.error.mass:g}, friction +-{self.error.friction:g}, "
                  f"start +-{self.error.start:g}, torques held at {self.rate:g} Hz (seed {self.seed})",
