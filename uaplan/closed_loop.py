@@ -266,10 +266,18 @@ def simulate_closed_loop(problem, result, gains, trials: int = 100, error: Model
     return MonteCarlo(tuple(runs[False]), tuple(runs[True]), error, float(rate), int(seed), tuple(identified))
 
 
+#: Iterations of the replan from the plan the robot ran before the replan from lambda0 is tried.
+WARM_ITERATIONS = 100
+#: Initial guesses of the replan from the task's lambda0 when the warm one fails (``restarts``).
+COLD_RESTARTS = 4
+
+
 def _identified_run(problem, result, first: Trial, plant: Plant, x0: np.ndarray, input: str, weights, rate: float,
                     substeps: int) -> Trial:
     """The second run on ``plant``: identified from ``first``, replanned, tracked (a failed
-    identification or replan is a trial that did not arrive: terminal error inf)."""
+    identification or replan is a trial that did not arrive: terminal error inf).  The replan
+    starts from the plan the robot ran (at most :data:`WARM_ITERATIONS` iterations: from there
+    it takes a few) and, when that fails, from the task's lambda0 and seeded random guesses."""
     from .errors import UaplanError
     from .identification import identify
     from .restarts import plan
@@ -281,8 +289,12 @@ def _identified_run(problem, result, first: Trial, plant: Plant, x0: np.ndarray,
         return failed
     try:
         fit = identify(problem.robot, first.t[:finite], first.x[:finite], first.tau[:finite - 1])
-        replanned = fit.problem(problem, result)
+        warm = fit.problem(problem, result)
+        replanned = warm.with_settings(max_iterations=min(warm.settings.max_iterations, WARM_ITERATIONS))
         again = plan(replanned)
+        if not again.success:
+            replanned = fit.problem(problem)
+            again = plan(replanned, restarts=COLD_RESTARTS)
         if not again.success:
             return failed
         gains = tracking_gains(replanned, again, rate, weights, input)
