@@ -259,7 +259,7 @@ def simulate_closed_loop(problem, result, gains, trials: int = 100, error: Model
         if identify:
             x0 = np.asarray(problem.start, float) + error.start * np.random.default_rng([seed, i, 1]).uniform(
                 -1.0, 1.0, robot.state_dim)
-            identified.append(_identified_run(problem, result, runs[True][-1], plant, x0, gains.input, weights,
+            identified.append(_identified_run(problem, result, runs[True][-1], plant, x0, gains, weights,
                                               rate, substeps))
             if progress is not None:
                 progress(sum(len(v) for v in runs.values()) + len(identified), total)
@@ -272,7 +272,7 @@ WARM_ITERATIONS = 100
 COLD_RESTARTS = 4
 
 
-def _identified_run(problem, result, first: Trial, plant: Plant, x0: np.ndarray, input: str, weights, rate: float,
+def _identified_run(problem, result, first: Trial, plant: Plant, x0: np.ndarray, gains, weights, rate: float,
                     substeps: int) -> Trial:
     """The second run on ``plant``: identified from ``first``, replanned, tracked (a failed
     identification or replan is a trial that did not arrive: terminal error inf).  The replan
@@ -284,7 +284,13 @@ def _identified_run(problem, result, first: Trial, plant: Plant, x0: np.ndarray,
     from .tracking import tracking_gains
 
     failed = Trial(first.t, np.full_like(first.x, np.nan), np.full_like(first.tau, np.nan), np.inf, True)
-    finite = int(np.argmin(np.all(np.isfinite(first.x), axis=1))) if not first.finite else len(first.t)
+    # the run up to where it leaves the plan's funnel (off by more than the plan's range plus one
+    # in some entry): beyond, a robot runs away and would be stopped, and its log tells nothing
+    span = np.ptp(gains.x, axis=0) + 1.0
+    with np.errstate(invalid="ignore"):
+        inside = np.all(np.abs(first.x - gains.x) <= span, axis=1) if first.x.shape == gains.x.shape else \
+            np.all(np.isfinite(first.x), axis=1)
+    finite = int(np.argmin(inside)) if not np.all(inside) else len(first.t)
     if finite < 3:
         return failed
     try:
@@ -297,7 +303,7 @@ def _identified_run(problem, result, first: Trial, plant: Plant, x0: np.ndarray,
             again = plan(replanned, restarts=COLD_RESTARTS)
         if not again.success:
             return failed
-        gains = tracking_gains(replanned, again, rate, weights, input)
+        new_gains = tracking_gains(replanned, again, rate, weights, gains.input)
     except UaplanError:
         return failed
-    return simulate(replanned, again.lam, float(again.t[-1]), plant, x0, gains, rate, substeps)
+    return simulate(replanned, again.lam, float(again.t[-1]), plant, x0, new_gains, rate, substeps)
