@@ -145,18 +145,9 @@ def write_run(path, robot, t: np.ndarray, x: np.ndarray, tau: np.ndarray) -> str
 def read_run(path, robot) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """A run's log in the CSV columns above: (t (N + 1,), x (N + 1, 2n) in the planning layout,
     tau (N, m) of the active joints); the file checked (size, header, numbers) before use."""
-    import os
-    import stat
+    from .result import checked_input
 
-    path = str(path)
-    try:
-        info = os.stat(path)
-    except OSError as e:
-        raise ResultFileError(path, f"cannot be read: {e.strerror}") from None
-    if not stat.S_ISREG(info.st_mode):
-        raise ResultFileError(path, "is not a regular file")
-    if info.st_size > limits.LOG_FILE_BYTES:
-        raise ResultFileError(path, f"has {info.st_size} bytes, more than the limit of {limits.LOG_FILE_BYTES}")
+    path = checked_input(str(path), limits.LOG_FILE_BYTES)
     try:
         with open(path, "rb") as f:
             text = f.read(limits.LOG_FILE_BYTES + 1).decode("utf-8")

@@ -314,18 +314,11 @@ def _read_members(path: str) -> dict[str, np.ndarray]:
     return arrays
 
 
-def load_result(path) -> SavedResult:
-    """Read a result written by :meth:`PlanResult.save` (or ``uaplan solve --output``).
-
-    Everything is checked before it is used: the file's size, each array's header against the
-    bytes it holds, the format version, the keys, their shapes and types; a file that fails is
-    refused with :class:`~uaplan.errors.ResultFileError` saying why."""
+def checked_input(path: str, limit: int) -> str:
+    """``path`` when it is a regular file of at most ``limit`` bytes, else ResultFileError saying
+    what it is (missing, unreadable, a device or a directory, too large)."""
     import stat
-    import zipfile
 
-    if not isinstance(path, (str, os.PathLike)):
-        raise ResultFileError(repr(path), "must be the path of a result file")
-    path = os.fspath(path)
     try:
         info = os.stat(path)
     except FileNotFoundError:
@@ -334,8 +327,22 @@ def load_result(path) -> SavedResult:
         raise ResultFileError(path, f"cannot be read: {e.strerror}") from None
     if not stat.S_ISREG(info.st_mode):
         raise ResultFileError(path, "is not a regular file")
-    if info.st_size > limits.RESULT_FILE_BYTES:
-        raise ResultFileError(path, f"has {info.st_size} bytes, more than the limit of {limits.RESULT_FILE_BYTES}")
+    if info.st_size > limit:
+        raise ResultFileError(path, f"has {info.st_size} bytes, more than the limit of {limit}")
+    return path
+
+
+def load_result(path) -> SavedResult:
+    """Read a result written by :meth:`PlanResult.save` (or ``uaplan solve --output``).
+
+    Everything is checked before it is used: the file's size, each array's header against the
+    bytes it holds, the format version, the keys, their shapes and types; a file that fails is
+    refused with :class:`~uaplan.errors.ResultFileError` saying why."""
+    import zipfile
+
+    if not isinstance(path, (str, os.PathLike)):
+        raise ResultFileError(repr(path), "must be the path of a result file")
+    path = checked_input(os.fspath(path), limits.RESULT_FILE_BYTES)
     try:
         data = _read_members(path)
     except (zipfile.BadZipFile, zipfile.LargeZipFile):
