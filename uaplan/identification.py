@@ -125,8 +125,6 @@ def identify(robot, t: np.ndarray, x: np.ndarray, tau: np.ndarray) -> Identifica
         x: Measured states (N + 1, 2n) in the planning layout (q_a, dq_a, q_b, dq_b).
         tau: Actuator torques (N, m), each held from its sample to the next.
     """
-    import pinocchio as pin
-
     t, x, tau = (np.asarray(a, dtype=float) for a in (t, x, tau))
     n, m, nv = robot.state_dim, robot.m, robot.nv
     N = t.shape[0] - 1 if t.ndim == 1 else -1
@@ -154,7 +152,7 @@ def identify(robot, t: np.ndarray, x: np.ndarray, tau: np.ndarray) -> Identifica
         Y[:, :nb] = body_regressor(robot, q, v, a)
         Y[np.arange(nv), nb + np.arange(nv)] = v
         rows.append(Y)
-        rhs.append(full - np.asarray(pin.rnea(robot.model, robot.data, q, v, a)) - robot.damping * v)
+        rhs.append(full - Y[:, :nb].sum(axis=1) - robot.damping * v)  # the columns add up to RNEA
         weights.append(np.full(nv, dt[k]))
     Y, r, w = np.concatenate(rows), np.concatenate(rhs), np.sqrt(np.concatenate(weights))
     Yw, rw = Y * w[:, None], r * w
