@@ -67,7 +67,8 @@ class OptionalBuildExt(build_ext):
             if lib is not None:  # Pinocchio's algorithms from the wheel's library, not compiled again
                 extension.define_macros.append(("PINOCCHIO_ENABLE_TEMPLATE_INSTANTIATION", None))
                 extension.library_dirs.append(lib)
-                extension.runtime_library_dirs.append(lib)
+                # found beside the installed package (site-packages/cmeel.prefix/lib), else where it was
+                extension.runtime_library_dirs.extend(["$ORIGIN/../cmeel.prefix/lib", lib])
                 extension.libraries.append("pinocchio_default")
         try:
             super().run()

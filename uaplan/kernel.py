@@ -23,10 +23,14 @@ import numpy as np
 
 from .errors import UaplanError, shorten
 
+_import_error = ""
 try:
+    import pinocchio  # noqa: F401  # loads libpinocchio_default, which the compiled kernel links to
+
     from . import _kernel  # type: ignore[attr-defined,unused-ignore]  # the compiled module has no stubs
-except ImportError:  # built without the compiled kernel
+except ImportError as e:  # built without the compiled kernel, or it does not load
     _kernel = None
+    _import_error = str(e)
 
 KERNELS = ("auto", "python", "compiled")
 #: The joint and bound kind names uaplan uses, which the kernel must export codes for.
@@ -105,7 +109,8 @@ def describe() -> str:
         return "compiled (uaplan._kernel" + (f", {built}" if built else "") + ")"
     reason = {"failed": f"its build failed: {str(record.get('reason', ''))[:300]}",
               "skipped": "its build was skipped (UAPLAN_NO_KERNEL)",
-              "built": f"it was built ({built}) but does not load or does not match these sources"}.get(
+              "built": f"it was built ({built}) but does not load or does not match these sources"
+                       + (f" ({_import_error[:200]})" if _import_error else "")}.get(
         str(record.get("outcome")), "it is not installed (no build record)")
     return f"python: the compiled kernel is not used, {reason}; plans run 5-20x slower (reinstall uaplan)"
 
