@@ -428,13 +428,13 @@ def track_command(args: argparse.Namespace) -> int:
     output = None if args.output is None else check_output_file("--output", args.output, inputs)
     if args.plot is not None:
         check_output_directory("--plot", args.plot, ("tracking.png",), inputs)
-    for option, value in (("--log", args.log), ("--identify", args.identify or None)):
+    for option, value, what in (("--log", args.log, "writes a closed-loop trial"),
+                                ("--identify", args.identify or None, "runs the trials again"),
+                                ("--html", args.html, "shows a closed-loop trial")):
         if value is not None and not args.trials:
-            raise OutputError(option, value, "needs trials: give --trials N")
+            raise OutputError(option, value, f"{what}: give --trials N")
     log = None if args.log is None else check_output_file("--log", args.log, inputs)
     if args.html is not None:
-        if not args.trials:
-            raise OutputError("--html", args.html, "shows a closed-loop trial: give --trials N")
         check_output_file("--html", args.html, inputs)
         from .playback import geometry_models
 
