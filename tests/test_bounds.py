@@ -66,7 +66,9 @@ def test_whole_state_and_actuator_limits_together():
     labels = [b.label for b in task.problem.bounds]
     assert labels == ["shoulder.position", "elbow.position", "shoulder.velocity", "elbow.velocity",
                       "shoulder.acceleration", "shoulder.torque"]
-    result = plan(task.problem)
+    # single shooting from lambda0 = u 1 finds a plan the torque limit shapes (multiple shooting,
+    # the automatic choice, finds one 1.2 N m inside it)
+    result = plan(task.problem.with_settings(integrator="rk8", steps=40, segments=1))
     assert result.success, result.message
     assert [b.label for b in result.verification.bounds] == labels
     assert all(b.held for b in result.verification.bounds)

@@ -3,7 +3,7 @@
 import numpy as np
 import pytest
 
-from uaplan import Bound, ControlSystem, EndPointMap, FourierBasis, Penalty, Problem, verify
+from uaplan import Bound, ControlSystem, EndPointMap, FourierBasis, Penalty, Problem, SolverSettings, verify
 from conftest import URDF, finite_difference, pr_robot, rr_robot
 from uaplan import Robot
 from uaplan.integrators import INTEGRATORS, RK4
@@ -63,7 +63,8 @@ def test_rk8_needs_far_fewer_steps_than_rk4(rng):
 def test_rk4_end_point_agrees_with_dense_resimulation(rng):
     """With 1000 steps the fixed-step RK4 end point is within 1e-6 of DOP853 at tight tolerances."""
     robot = rr_robot(0.15)
-    problem = Problem(robot, [0, 0, np.pi / 4, 0], [0, 0, 0, 0], FourierBasis(4, 2.0), )
+    problem = Problem(robot, [0, 0, np.pi / 4, 0], [0, 0, 0, 0], FourierBasis(4, 2.0),
+                      settings=SolverSettings(integrator="rk4"))
     lam = rng.normal(scale=0.5, size=problem.parameter_size)
     traj = problem.end_point_map(1000)(lam)
     dense = verify(problem, lam)

@@ -70,6 +70,7 @@ def _stand_in_planner(goal, steps=1000, harmonics=3, T=1.0, objective=None, free
                               error=lambda ev: ev.final_state - goal, jacobian=lambda ev: ev.jacobian,
                               direction=lambda J, e, z=None: _direction(J, e, z, free_horizon, s))
     planner.record = lambda ev, alpha, trials, phase, h, optimality=np.nan: h.append(alpha) and False
+    planner.check_grid = lambda shooting, z, evaluation: None  # a pinned grid
     return planner, basis, history
 
 
@@ -305,7 +306,7 @@ def test_minimum_torque_lowers_the_integral_and_the_peak_and_matches_an_independ
     first plan with the goal as its constraint (the bounds are not active there: checked)."""
     from scipy.optimize import minimize
 
-    problem = _paper("rr_min_torque")
+    problem = _paper("rr_min_torque").with_settings(integrator="rk8", steps=40, segments=1)
     free = uaplan.plan(uaplan.Problem(problem.robot, problem.start, problem.goal, problem.basis, problem.bounds,
                                       problem.initial, problem.settings))
     optimal = uaplan.plan(problem)

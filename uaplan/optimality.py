@@ -257,6 +257,14 @@ def optimize(planner, lam: np.ndarray, evaluation, history: list, budget: int):
             return (Status.SUBOPTIMAL if norm <= settings.tolerance else Status.STALLED), lam, evaluation, measure
         new_lam, evaluation, new = found
         first = min(1.0, WARM * alpha)
+        finer = planner.check_grid(shooting, new_lam, evaluation)
+        if finer is not None:  # the automatic grid, refined for the motion: the step is judged there
+            shooting = finer
+            back = restore(planner, new_lam, shooting(new_lam, jacobian=True))
+            if back is None:
+                return Status.STALLED, lam, shooting(lam, jacobian=True), measure
+            new_lam, evaluation, _ = back
+            new = model(planner, evaluation)
         (_, rows), (_, new_rows) = m.rows(with_penalty), new.rows(with_penalty)
         if new_rows.shape == rows.shape:
             mu = nu[: rows.shape[0]]  # (a free horizon's bound row is linear: no curvature)

@@ -58,6 +58,8 @@ from typing import Callable
 import numpy as np
 
 from .controllability import check_gram_rank
+from .discretization import GridCheck
+from .errors import ProblemError
 from .handover import lifted_phase
 from .horizon import project
 from .iteration import Iteration
@@ -97,12 +99,46 @@ class ImbalancedJacobianPlanner:
         self.callback = callback
         #: The paper's end-point map (single shooting) and, with ``settings.segments`` > 1, the
         #: lifted multiple-shooting map the iteration starts on.
-        self.end_point_map = ShootingMap(problem, 1)
-        self.shooting_map = ShootingMap(problem, self.settings.segments) if self.settings.segments > 1 else None
+        self._maps: dict[tuple[int, int], ShootingMap] = {}
+        self.end_point_map = self.map_for(problem, 1)
+        self.shooting_map = self.map_for(problem, self.settings.segments) if self.settings.segments > 1 else None
+        #: The automatic grid's check (:mod:`uaplan.discretization`), None for a pinned one.
+        self._grid = GridCheck(self) if self.settings.automatic else None
         self._has_bounds = bool(problem.penalty)
         self._target = self.settings.penalty_target * self.settings.tolerance
         self._search = StepSearch(self.error, self.settings.tolerance)
         self._steps_taken = 0  # numbers the reports: iterations are steps taken
+
+    def map_for(self, problem: Problem, segments: int) -> ShootingMap:
+        """The shooting map of ``problem`` (one of this planner's grids) over ``segments``,
+        built once per grid."""
+        key = (problem.settings.steps, segments)
+        if key not in self._maps:
+            self._maps[key] = ShootingMap(problem, segments)
+        return self._maps[key]
+
+    def check_grid(self, shooting: ShootingMap, z: np.ndarray, evaluation) -> ShootingMap | None:
+        """The automatic grid's check at z (:class:`~uaplan.discretization.GridCheck`): the map
+        on the finer grid this planner moved to, or None where the grid is fine (or pinned, or
+        as fine as the limits allow)."""
+        growth = None if self._grid is None else self._grid.growth(shooting, z, evaluation)
+        return None if growth is None else self.refine_grid(shooting, growth)
+
+    def refine_grid(self, shooting: ShootingMap, factor: float) -> ShootingMap | None:
+        """Move this planner to a grid ``factor`` times finer (the automatic grid's check):
+        the map on it that stands for ``shooting``, or None where the finer grid is beyond the
+        limits of :mod:`uaplan.limits`."""
+        steps = math.ceil(factor * self.settings.steps)
+        try:
+            problem = self.problem.with_settings(steps=steps, automatic=True)
+        except ProblemError:
+            return None
+        lifted = shooting is self.shooting_map
+        self.problem, self.settings = problem, problem.settings
+        self.end_point_map = self.map_for(problem, 1)
+        if self.shooting_map is not None:
+            self.shooting_map = self.map_for(problem, self.shooting_map.segments)
+        return self.shooting_map if lifted else self.end_point_map
 
     @property
     def penalty_goal(self) -> float:
@@ -162,12 +198,13 @@ class ImbalancedJacobianPlanner:
         column = self.problem.parameter_size
         return project(J, rhs, column, float(z[column]), free, _least_squares, max(1.0, self.settings.max_step))
 
-    def iterate(self, shooting, z, evaluation, history, budget, restart=False, patience=None):
+    def iterate(self, shooting, z, evaluation, history, budget, restart=False, patience=None, crawl=None):
         """The iteration (19) on ``shooting`` from z: (status, z, evaluation) after at most
         ``budget`` iterations; ``history`` collects (norm, step, cost) and numbers the reports
         (z's own entry, step 0, when the history is empty or on a ``restart``).  With
         ``patience``, it stops as STALLED once that many iterations have passed without lowering
-        the best error by ``PROGRESS``."""
+        the best error by ``PROGRESS``; with ``crawl`` = (window, step), also once the median step
+        factor of the last ``window`` iterations is below ``step``."""
         settings = self.settings
         e = self.error(evaluation)
         norm = float(np.linalg.norm(e))
@@ -179,10 +216,25 @@ class ImbalancedJacobianPlanner:
         step = StepState(settings.gamma)
         best = norm
         progressed = 0  # iterations since the best error last fell by PROGRESS
-        for _ in range(budget):
+        previous = z  # the last iterate the automatic grid was found fine for
+        for taken in range(budget):
+            finer = self.check_grid(shooting, z, evaluation)
+            if finer is not None:  # back to the last point the grid was fine for, on the finer grid
+                shooting, settings, z = finer, self.settings, previous
+                evaluation = shooting(z, jacobian=True)
+                if not evaluation.finite:
+                    return Status.DIVERGED, z, evaluation
+                e = self.error(evaluation)
+                norm = best = float(np.linalg.norm(e))
+                progressed = 0
+                step = StepState(min(step.alpha, settings.gamma))
+            previous = z
             if norm <= settings.tolerance:
                 return Status.CONVERGED, z, evaluation
             if patience is not None and progressed >= patience:
+                return Status.STALLED, z, evaluation
+            if crawl is not None and taken >= crawl[0] and \
+                    float(np.median([factor for _, factor, _ in history[-crawl[0]:]])) < crawl[1]:
                 return Status.STALLED, z, evaluation
             J = self.jacobian(evaluation)
             d = self.direction(J, e, z)
@@ -240,6 +292,7 @@ class ImbalancedJacobianPlanner:
                 budget = settings.max_iterations - sum(1 for _, step, _ in history if step > 0)
                 status, lam, evaluation, measure = optimize(self, lam, evaluation, history, budget)
         elapsed = time.perf_counter() - started
+        problem = self.problem  # (the automatic grid may have been refined)
         norms, steps, costs = (np.array(column, dtype=float) for column in (list(zip(*history)) or [(), (), ()]))
         lam, horizon = problem.split_plan(lam)
         planned = problem.at_horizon(horizon)  # (itself for a fixed horizon)

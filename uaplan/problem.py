@@ -18,7 +18,7 @@ from .constraints import Constraint
 from .control_system import ControlSystem
 from .costs import Duration, RunningCost, StateSquared
 from .end_point_map import EndPointMap
-from . import limits, validation
+from . import discretization, limits, validation
 from .errors import ProblemError, shorten
 from .goals import Goal, StateGoal
 from .horizon import FreeHorizon
@@ -43,7 +43,7 @@ class SolverSettings:
         gamma: Base step gamma of (19); the first step, and the one the step control returns to.
         tolerance: Convergence threshold on the norm of the extended error (12).
         max_iterations: Jacobian iterations before giving up.
-        steps: RK4 steps on [0, T].
+        steps: Integration steps on [0, T].
         beta: Sharpness of the smooth plus function p(x, beta) (10).
         regularization: Weight rho of the regularizer's integral x_reg (11) in the penalty row
             (the problem's ``regularizer``, by default r(x) = x^T x), relative to the penalty
@@ -51,35 +51,53 @@ class SolverSettings:
         max_step: Largest step factor the step control may grow to (1 = full Gauss-Newton step).
         penalty_target: The penalty row asks only for the penalty above
             ``penalty_target * tolerance`` (the smooth plus function never vanishes).
-        integrator: Fixed-step scheme of the end-point map: ``rk4`` (the default), ``rk6`` or
-            ``rk8``; a higher order needs fewer steps for the same accuracy.
+        integrator: Fixed-step scheme of the end-point map: ``rk4``, ``rk6`` or ``rk8``; a
+            higher order needs fewer steps for the same accuracy.
         kernel: ``auto`` (the compiled kernel when it was built), ``python`` (the reference) or
             ``compiled``.
-        segments: Shooting segments: 1 (the default) is the paper's single shooting; S > 1 first
-            solves with the states at S - 1 interior nodes as further unknowns, started on the
-            straight line from start to goal (:mod:`uaplan.shooting`); ``steps`` are shared out.
+        segments: Shooting segments: 1 is the paper's single shooting; S > 1 first solves with
+            the states at S - 1 interior nodes as further unknowns, started on the straight line
+            from start to goal (:mod:`uaplan.shooting`); ``steps`` are shared out.
         refinements: How many times a plan that converged on the grid but fails the dense
             re-simulation may refine the grid and continue from its lambda (0: never; see
             :func:`uaplan.refinement.solve_refining`).
         optimality_tolerance: With an objective, the plan is optimal once the objective's relative
             projected gradient falls below this (:mod:`uaplan.optimality`).
+        automatic: Whether uaplan chooses the discretization (:mod:`uaplan.discretization`).  By
+            default True exactly when none of ``integrator``, ``steps``, ``segments``, ``kernel``
+            is given: they start at ``discretization.AUTOMATIC`` and the grid follows the motion.
+            Naming any of them pins the discretization: the others take
+            ``discretization.PINNED`` (rk4 x 1000 steps, single shooting), in the constructor and
+            in :meth:`replace` alike.
+
+    The four discretization fields are None only until construction resolves them.
     """
 
     gamma: float = 0.5
     tolerance: float = 1e-6
     max_iterations: int = 1000
-    steps: int = 1000
+    steps: int = None  # type: ignore[assignment]  # (resolved in __post_init__, as the others below)
     beta: float = 100.0
     regularization: float = 1e-6
     max_step: float = 1.0
     penalty_target: float = 0.5
-    integrator: str = "rk4"
-    kernel: str = "auto"
-    segments: int = 1
+    integrator: str = None  # type: ignore[assignment]
+    kernel: str = None  # type: ignore[assignment]
+    segments: int = None  # type: ignore[assignment]
     refinements: int = 3
     optimality_tolerance: float = 1e-6
+    automatic: bool = None  # type: ignore[assignment]
 
     def __post_init__(self):
+        named = [key for key in discretization.KEYS if getattr(self, key) is not None]
+        automatic = not named if self.automatic is None else self.automatic
+        if not isinstance(automatic, bool):
+            raise ProblemError.of("automatic", automatic, "must be True or False")
+        defaults = discretization.AUTOMATIC if automatic else discretization.PINNED
+        for key in discretization.KEYS:
+            if getattr(self, key) is None:
+                object.__setattr__(self, key, defaults[key])
+        object.__setattr__(self, "automatic", automatic)
         tiny = validation.TINY  # the positive numbers: > 0
         for name, low, high in (("gamma", tiny, limits.MAX_STEP), ("tolerance", *limits.TOLERANCE),
                                 ("beta", tiny, limits.BETA), ("regularization", tiny, limits.REGULARIZATION),
@@ -101,7 +119,15 @@ class SolverSettings:
             raise ProblemError.of("kernel", self.kernel, "the compiled kernel was not built with this install")
 
     def replace(self, **changes) -> "SolverSettings":
-        """A copy with some settings changed."""
+        """A copy with some settings changed.  Naming a discretization key (without
+        ``automatic``) pins the discretization as the constructor would: on automatic settings,
+        ``replace(steps=60)`` is ``SolverSettings(steps=60)`` (60 rk4 steps, single shooting), on
+        pinned ones only the keys named change."""
+        if "automatic" not in changes and any(key in changes for key in discretization.KEYS):
+            changes["automatic"] = False
+            if self.automatic:
+                for key in discretization.KEYS:
+                    changes.setdefault(key, discretization.PINNED[key])
         return replace(self, **changes)
 
 
@@ -219,7 +245,12 @@ class Problem:
         if s > limits.PARAMETERS:
             raise ProblemError.of("basis", self.basis, f"gives {s} control parameters, more than the limit of "
                                                        f"{limits.PARAMETERS}")
-        steps, functions = self.settings.steps, self.basis.n_functions
+        functions = self.basis.n_functions
+        if self.settings.automatic:  # the automatic grid sees every basis function
+            start = discretization.automatic_steps(functions, self.settings.segments)
+            if self.settings.steps < start:
+                self.settings = self.settings.replace(steps=start, automatic=True)
+        steps = self.settings.steps
         if steps < functions:
             raise ProblemError.of("settings.steps", steps, f"must be at least the {functions} basis functions of "
                                                            f"{shorten(self.basis)}: a coarser grid does not see "

@@ -70,15 +70,18 @@ class ShootingMap:
         problem: The :class:`~uaplan.problem.Problem`; its ``settings.steps`` are shared out
             among the segments (at least one each).
         segments: Number S >= 1 of shooting segments.
+        steps: The steps on [0, T] instead of ``settings.steps`` (the automatic grid's check
+            integrates on a coarser one, :mod:`uaplan.discretization`).
     """
 
-    def __init__(self, problem, segments: int):
+    def __init__(self, problem, segments: int, steps: int | None = None):
         validation.integer("segments", segments, 1, limits.SEGMENTS)
         self.problem = problem
         self.segments = int(segments)
-        settings = problem.settings
         self.edges = np.linspace(0.0, problem.horizon, self.segments + 1)
-        steps = max(1, math.ceil(settings.steps / self.segments))
+        #: Steps on [0, T].
+        self.steps = int(problem.settings.steps if steps is None else steps)
+        steps = max(1, math.ceil(self.steps / self.segments))
         self.maps = [problem.end_point_map(steps, a, b) for a, b in zip(self.edges[:-1], self.edges[1:])]
         self.n = problem.robot.state_dim
         #: Length of the plan's part of z: lambda, and T with a free horizon.

@@ -1,0 +1,101 @@
+"""The discretization of the end-point map: which scheme, how many steps, how many segments.
+
+A task that names none of the discretization keys (``integrator``, ``steps``, ``segments``,
+``kernel``) leaves the choice to uaplan, and gets the settings measurement shows fastest across
+the shipped examples (benchmarks/README.md, "Fast by default"):
+
+* **rk8 on a coarse grid** (``AUTOMATIC``: 40 steps, at least ``FUNCTION_STEPS`` per basis
+  function): the eighth-order scheme reaches the dense re-simulation's accuracy on grids 25x
+  coarser than rk4's 1000 steps on the paper's cases.
+* **Multiple shooting over 4 segments** with the hand-over to single shooting
+  (:mod:`uaplan.handover`), which also catches a crawl.
+* **A grid that follows the motion.**  A coarse grid fine for lambda0's gentle motion is not fine
+  for a violent swing-up, and an iteration on a grid too coarse for its motion follows a map that
+  is not the robot's (the acrobot on 40 steps: 695 iterations; on 400: 8).  So the automatic
+  grid is checked (:class:`GridCheck`) at lambda0 and every ``CHECK_EVERY`` iterations: the
+  extended error on the grid and on one twice as fine differ by the grid's own error (for a
+  p-th order scheme by 1 - 2^-p of it); where that exceeds ``AIM`` of the tolerance, the steps
+  grow as the order predicts, and the iteration continues from the same unknowns on the finer
+  grid.  A run that converges in fewer iterations is checked once, at lambda0.
+* **Refinement by the dense re-simulation's verdict** (:mod:`uaplan.refinement`), as for every
+  task.
+
+A task that names any discretization key gets exactly what it names, with the ``PINNED``
+defaults for the rest: ``steps: 1000`` is 1000 rk4 steps of single shooting, never checked.
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+from .integrators import INTEGRATORS
+
+#: The keys that choose the discretization: naming any of them pins it.
+KEYS = ("integrator", "steps", "segments", "kernel")
+#: Where uaplan chooses: the start of the automatic discretization.
+AUTOMATIC = {"integrator": "rk8", "steps": 40, "segments": 4, "kernel": "auto"}
+#: Where the task names some key: the defaults of the keys it leaves out (the paper's RK4 x 1000
+#: single shooting).
+PINNED = {"integrator": "rk4", "steps": 1000, "segments": 1, "kernel": "auto"}
+#: The automatic grid has at least this many steps per basis function.
+FUNCTION_STEPS = 2
+#: A checked grid is fine while its error is below this fraction of the tolerance.
+AIM = 0.1
+#: A check grows the steps at least this and at most this many times.
+GROWTH = (2.0, 16.0)
+
+
+def automatic_steps(functions: int, segments: int) -> int:
+    """The automatic start grid for a basis of ``functions`` functions: ``AUTOMATIC['steps']``,
+    at least ``FUNCTION_STEPS`` per function, a multiple of the segments."""
+    steps = max(AUTOMATIC["steps"], FUNCTION_STEPS * functions)
+    return segments * math.ceil(steps / segments)
+
+
+def describe(settings) -> str:
+    """The discretization in words, e.g. ``rk8 x 40 steps, 4 segments (automatic)``."""
+    segments = "single shooting" if settings.segments == 1 else f"{settings.segments} segments"
+    return (f"{settings.integrator} x {settings.steps} steps, {segments}"
+            + (" (automatic)" if settings.automatic else ""))
+
+
+class GridCheck:
+    """The automatic grid's check (the module's notes), after every iteration.
+
+    ``growth(shooting, z, evaluation)`` integrates the motion at z once more on a grid half as
+    fine (a forward pass: a sixth of an iteration's Jacobian pass) and estimates the grid's own
+    error by Richardson extrapolation, |e_(N/2) - e_N| / (2^p - 1) on the state's rows (the
+    defects and the goal's; the penalty's own quadrature is left to the dense re-simulation,
+    which measures the bounds themselves).  It returns the factor by which the steps must grow
+    for that error to fall below ``AIM`` of the tolerance, or None where the grid is fine.  An
+    estimate from a half grid that is itself far from its asymptotic regime overstates the error:
+    the check errs on the side of a finer grid.
+    """
+
+    def __init__(self, planner):
+        self.planner = planner
+        self._coarse: dict[tuple[int, int], object] = {}
+
+    def growth(self, shooting, z: np.ndarray, evaluation) -> float | None:
+        from .shooting import ShootingMap
+
+        planner = self.planner
+        settings = planner.settings
+        half = shooting.steps // 2
+        if half < shooting.segments:
+            return None
+        key = (half, shooting.segments)
+        if key not in self._coarse:
+            self._coarse[key] = ShootingMap(planner.problem, shooting.segments, steps=half)
+        coarse = self._coarse[key](z)
+        order = INTEGRATORS[settings.integrator].order
+        if not coarse.finite:
+            return GROWTH[0]
+        rows = evaluation.defects.size + planner.problem.target.dim
+        difference = planner.error(coarse)[:rows] - planner.error(evaluation)[:rows]
+        shortfall = float(np.linalg.norm(difference)) / (2.0 ** order - 1.0) / (AIM * settings.tolerance)
+        if not shortfall > 1.0:
+            return None
+        return min(GROWTH[1], max(GROWTH[0], shortfall ** (1.0 / order)))
