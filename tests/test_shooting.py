@@ -145,19 +145,65 @@ def test_nodes_whose_motion_is_not_finite_hand_over_to_single_shooting():
     np.testing.assert_allclose(result.lam, single.lam, atol=1e-12)
 
 
-def test_a_lifted_iteration_without_progress_hands_over_to_single_shooting_from_lambda0():
-    # the acrobot swing-up: multiple shooting stays at an error of 3.4 from its 19th iteration
-    from uaplan.handover import LIFTED_PATIENCE
-
-    problem = load_task(os.path.join(EXAMPLES, "acrobot_swing_up.yaml")).problem
-    single = plan(problem)
+def _handover(problem, single):
+    """The lifted run of ``problem`` on 4 segments: (its result, the index of its hand-over in the
+    history); after the hand-over the history is ``single``'s, step for step."""
     lifted = plan(problem.with_settings(segments=4))
     assert single.success and lifted.success, lifted.message
     restarts = np.flatnonzero(lifted.step_sizes == 0)
     assert len(restarts) == 2  # lambda0 of the lifted map, then lambda0 of single shooting
     handover = restarts[1]
-    assert handover > LIFTED_PATIENCE
-    # after the handover the history is the paper's single shooting from lambda0, step for step
     np.testing.assert_allclose(lifted.error_norms[handover:], single.error_norms, rtol=1e-9)
     np.testing.assert_allclose(lifted.lam, single.lam, atol=1e-12)
     assert lifted.iterations == handover - 1 + single.iterations
+    return lifted, handover
+
+
+def test_a_crawling_lifted_iteration_hands_over_to_single_shooting_from_lambda0():
+    # the acrobot swing-up: multiple shooting creeps at step factors of 0.008-0.03
+    from uaplan.handover import CRAWL_STEP, CRAWL_WINDOW
+
+    problem = load_task(os.path.join(EXAMPLES, "acrobot_swing_up.yaml")).problem
+    lifted, handover = _handover(problem, plan(problem))
+    assert handover - 1 >= CRAWL_WINDOW and np.median(lifted.step_sizes[handover - CRAWL_WINDOW:handover]) < CRAWL_STEP
+    assert handover < 20  # not the patience's 100
+
+
+def test_a_lifted_iteration_without_progress_hands_over_after_its_patience(monkeypatch):
+    import uaplan.handover
+
+    monkeypatch.setattr(uaplan.handover, "CRAWL_STEP", 0.0)  # the crawl rule off: the stall rule alone
+    problem = load_task(os.path.join(EXAMPLES, "acrobot_swing_up.yaml")).problem
+    _, handover = _handover(problem, plan(problem))
+    assert handover > uaplan.handover.LIFTED_PATIENCE
+
+
+def _two_passive_bspline(knots: int, speed: float):
+    """The issue's crawl: the two-passive arm on a B-spline basis with every velocity bounded."""
+    import yaml
+
+    from uaplan import task_from_mapping
+
+    with open(os.path.join(EXAMPLES, "rrr_two_passive.yaml")) as f:
+        data = yaml.safe_load(f)
+    data["control"] = {"basis": "bspline", "knots": knots}
+    data["bounds"] = [{"joint": j, "quantity": "velocity", "lower": -speed, "upper": speed}
+                      for j in ("shoulder", "elbow", "wrist")]
+    return task_from_mapping(data, base_dir=EXAMPLES).problem.with_settings(integrator="rk8", steps=150)
+
+
+@pytest.mark.slow
+def test_the_crawl_rule_ends_a_creeping_lifted_run_early_and_spares_one_that_recovers(monkeypatch):
+    import uaplan.handover
+
+    creeping = _two_passive_bspline(6, 10.0)
+    single = plan(creeping)
+    lifted, handover = _handover(creeping, single)
+    assert handover < 25 and lifted.iterations < single.iterations + 25  # 37 against 25
+    monkeypatch.setattr(uaplan.handover, "CRAWL_STEP", 0.0)
+    slow, patience = _handover(creeping, single)
+    assert patience > uaplan.handover.LIFTED_PATIENCE and slow.iterations > lifted.iterations + 75  # 136
+    monkeypatch.undo()
+    # 9 knots, |v| <= 8: the lifted steps dip to 0.03-0.06 and recover; single shooting fails
+    recovering = plan(_two_passive_bspline(9, 8.0).with_settings(segments=4))
+    assert recovering.success and np.count_nonzero(recovering.step_sizes == 0) == 1  # no hand-over

@@ -3,9 +3,10 @@
 With ``solver.segments`` > 1 the planner first iterates on the lifted map of
 :mod:`uaplan.shooting` (lambda and the node states), then finishes on the paper's single
 shooting from the lambda it found, so that lambda alone is the plan.  Where the lifted
-iteration gives up - it stalls, or goes ``LIFTED_PATIENCE`` iterations without lowering its
-best error - single shooting starts over from lambda0 instead (the acrobot swing-up: no progress
-after 19 lifted iterations, then 8 single-shooting ones).
+iteration gives up - it stalls, goes ``LIFTED_PATIENCE`` iterations without lowering its best
+error, or crawls (its step factors stay small: ``CRAWL_STEP``) - single shooting starts over from
+lambda0 instead (the acrobot swing-up: a crawl from its first iterations on, then 8
+single-shooting ones).
 """
 
 from __future__ import annotations
@@ -19,6 +20,15 @@ from .result import Status
 #: iterations without lowering its best error by ``planner.PROGRESS`` (the acrobot swing-up: best
 #: error 3.4 from iteration 19 on; the slowest lifted run that converges waits 74).
 LIFTED_PATIENCE = 100
+#: ... and as soon as it crawls: the median step factor of its last ``CRAWL_WINDOW`` iterations
+#: below ``CRAWL_STEP``.  A lifted run that helps takes full steps within a dozen iterations, or
+#: dips to 0.03-0.1 and recovers (a three-link arm with two passive joints, a 9-knot B-spline
+#: and every velocity within 8 rad/s: converged in 29 lifted iterations, where single shooting
+#: takes more than 1000); one that does not help creeps at 1e-3 to 2e-2 for hundreds (the same
+#: arm with 6 knots and |v| <= 10: 112 lifted iterations before the patience ran out, 136 in all
+#: against 25 by single shooting; the acrobot; a frame goal).
+CRAWL_WINDOW = 8
+CRAWL_STEP = 3e-2
 
 
 def lifted_phase(planner, lam: np.ndarray, history):
@@ -35,7 +45,7 @@ def lifted_phase(planner, lam: np.ndarray, history):
         return None
     check_gram_rank(problem, lifted.condensed_jacobian(first), first.final_state)
     status, z, _ = planner.iterate(lifted, z, first, history, planner.settings.max_iterations,
-                                   patience=LIFTED_PATIENCE)
+                                   patience=LIFTED_PATIENCE, crawl=(CRAWL_WINDOW, CRAWL_STEP))
     if status is Status.STOPPED:
         lam = z[: problem.plan_size]
         return lam, planner.end_point_map(lam), False, True
