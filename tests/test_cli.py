@@ -8,6 +8,7 @@ import pytest
 import yaml
 
 from uaplan.cli import main
+from uaplan.result import RESULT_SAMPLES
 from conftest import EXAMPLES, URDF
 
 
@@ -47,7 +48,9 @@ def test_a_coarse_grid_is_refined_and_says_so(tmp_path, capsys):
     assert "the plan missed the dense re-simulation: grid refined to" in printed
     assert "status: converged" in printed and "grid refined 1x to" in printed
     with np.load(out) as r:
-        assert int(r["refinements"]) == 1 and int(r["steps"]) > 60 and r["t"].shape == (int(r["steps"]) + 1,)
+        assert int(r["refinements"]) == 1 and int(r["steps"]) > 60
+        # a grid under 1000 steps: the result's samples are the dense re-simulation's
+        assert r["t"].shape == (max(int(r["steps"]), RESULT_SAMPLES) + 1,)
         assert float(r["verified_terminal_error"]) <= 1e-6
 
 

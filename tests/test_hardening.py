@@ -18,6 +18,7 @@ import uaplan
 from conftest import EXAMPLES, PR_TASK, URDF, rr_robot
 from uaplan import limits
 from uaplan.cli import main
+from uaplan.result import RESULT_SAMPLES
 from uaplan.errors import OutputError, ProblemError
 from uaplan.outputs import check_output_file, write_atomically
 
@@ -97,7 +98,7 @@ def test_a_symlink_is_followed_to_its_regular_file(tmp_path, capsys):
     link.symlink_to(real)
     assert main(["solve", task, "-o", str(link), "--quiet"]) in (0, 1)
     assert link.is_symlink() and os.readlink(link) == str(real)
-    assert uaplan.load_result(str(real)).t.size == 201
+    assert uaplan.load_result(str(real)).t.size == RESULT_SAMPLES + 1
     assert sorted(os.listdir(tmp_path)) == ["link.npz", "real.npz", "task.yaml"]
 
 

@@ -190,6 +190,7 @@ class Progress:
         self._open = False  # a live line waits for its newline
         self._phase: str | None = None
         self._attempt, self._refinement = 1, 0
+        self._steps: int | None = None  # the grid of the last report
 
     def __call__(self, it: Iteration) -> None:
         if it.attempt != self._attempt:
@@ -198,11 +199,13 @@ class Progress:
         elif it.refinement != self._refinement:
             self._note(f"the plan missed the dense re-simulation: grid refined to {it.steps} steps")
             self._refinement = it.refinement
+        elif it.steps != self._steps and self._steps is not None:
+            self._note(f"the automatic grid is too coarse for the motion: refined to {it.steps} steps")
         elif it.restart and self._phase is not None and it.phase != self._phase:
             self._note(f"{self._phase} gave up after {it.iteration} iterations: {it.phase} from lambda0")
         elif it.phase == "optimization" and self._phase != "optimization":
             self._note("a plan is found: the objective now descends among the plans")
-        self._phase = it.phase
+        self._phase, self._steps = it.phase, it.steps
         margin = "" if math.isinf(it.bound_margin) else f"  margin {it.bound_margin:+.4f}"
         line = (
             f"iter {it.iteration:4d}  |e| {it.error_norm:.3e}  end-point {it.end_point_error:.3e}  "
@@ -271,9 +274,11 @@ def _load_result_for(task: Task, path: str):
 
 
 def describe(task: Task) -> str:
+    """The robot, state layout and bounds of a task, for a terminal."""
     import numpy as np
 
-    """The robot, state layout and bounds of a task, for a terminal."""
+    from .discretization import describe as describe_discretization
+
     problem = task.problem
     robot = problem.robot
     lines = [f"robot: {task.urdf}", "  joints:"]
@@ -299,11 +304,12 @@ def describe(task: Task) -> str:
                  f"objective: minimize {objective.describe()} (optimality tolerance "
                  f"{problem.settings.optimality_tolerance:g})")
     s = problem.settings
-    lines.append(f"solver: gamma {s.gamma:g}, tolerance {s.tolerance:g}, {s.integrator} x {s.steps} steps, "
-                 f"beta {s.beta:g}, "
+    lines.append(f"solver: gamma {s.gamma:g}, tolerance {s.tolerance:g}, beta {s.beta:g}, "
                  f"max_iterations {s.max_iterations}, {problem.end_point_map().kernel} kernel"
-                 + (f", multiple shooting over {s.segments} segments" if s.segments > 1 else "")
                  + (f", up to {s.refinements} grid refinements" if s.refinements else ""))
+    lines.append("discretization: " + describe_discretization(s)
+                 + (" - no discretization key given: uaplan starts here and refines the grid as the motion "
+                    "demands" if s.automatic else ""))
     return "\n".join(lines)
 
 

@@ -50,6 +50,23 @@ MESSAGES = {
 }
 
 
+#: A result's t, x, u and tau have at least this many intervals: where the planning grid is
+#: coarser (the automatic rk8 grid: 40-80 steps), they are the dense re-simulation's samples.
+RESULT_SAMPLES = 1000
+
+
+def _samples(problem, lam, trajectory: Trajectory, verification: Verification):
+    """(t, x, u) of a result: the planning grid where it has at least ``RESULT_SAMPLES``
+    intervals (or the re-simulation failed), else ``RESULT_SAMPLES + 1`` of the dense
+    re-simulation's samples with the controls u = P(t) lambda there."""
+    if len(trajectory.t) > RESULT_SAMPLES or not verification.success:
+        return trajectory.t, trajectory.x, trajectory.u
+    pick = np.unique(np.round(np.linspace(0, len(verification.t) - 1, RESULT_SAMPLES + 1)).astype(int))
+    t = np.array(verification.t[pick])
+    coefficients = np.asarray(lam, float).reshape(problem.robot.m, problem.basis.n_functions)
+    return t, np.array(verification.x[pick]), problem.basis.values(t) @ coefficients.T
+
+
 @dataclass(frozen=True)
 class PlanResult:
     """Result of :func:`uaplan.plan`.
@@ -58,7 +75,8 @@ class PlanResult:
         status: How the run ended.
         message: The status in words.
         lam: Control parameters lambda (s,).
-        t: Time grid (K,) [s].
+        t: Time grid (K,) [s]: the planning grid, or where that has fewer than
+            ``RESULT_SAMPLES`` steps, samples of the dense re-simulation.
         x: States on the grid (K, 2n), order (q_a, dq_a, q_b, dq_b).
         u: Controls (active joint accelerations) on the grid (K, m).
         tau: Actuator torques of the feedback law (3) on the grid (K, m), computed when first
@@ -149,6 +167,14 @@ class PlanResult:
         return self.elapsed if self.total_elapsed is None else float(self.total_elapsed)
 
     @property
+    def discretization(self) -> str:
+        """The grid the plan was finished on, in words, e.g. ``rk8 x 80 steps, 4 segments
+        (automatic)`` (:func:`uaplan.discretization.describe`)."""
+        from .discretization import describe
+
+        return "" if self.problem is None else describe(self.problem.settings)
+
+    @property
     def iterations(self) -> int:
         """Jacobian iterations taken (the steps of the history; lambda0 and the restarts of a
         refined grid have step 0)."""
@@ -164,7 +190,8 @@ class PlanResult:
             and verification.terminal_error <= problem.settings.tolerance
         ):
             status = Status.UNVERIFIED
-        arrays: dict[str, Any] = dict(lam=np.array(lam), t=trajectory.t, x=trajectory.x, u=trajectory.u,
+        t, x, u = _samples(problem, lam, trajectory, verification)
+        arrays: dict[str, Any] = dict(lam=np.array(lam), t=t, x=x, u=u,
                       error_norms=np.asarray(error_norms), step_sizes=np.asarray(step_sizes),
                       costs=np.full(len(error_norms), np.nan) if costs is None else np.asarray(costs, float))
         for a in arrays.values():
@@ -192,6 +219,7 @@ class PlanResult:
             work
             + (f", grid refined {self.refinements}x to {self.problem.settings.steps} steps"
                if self.refinements and self.problem is not None else ""),
+            f"discretization: {self.discretization or 'n/a'}",
             f"error norm (planner): {self.error_norms[-1]:.3e}" if self.error_norms.size else "error norm: n/a",
             f"terminal error (dense re-simulation): {v.terminal_error:.3e}",
         ]
@@ -226,6 +254,10 @@ class PlanResult:
             iterations=np.int64(self.iterations), attempts=np.int64(self.attempts), elapsed=np.float64(self.elapsed),
             total_iterations=np.int64(self.all_iterations), total_elapsed=np.float64(self.all_elapsed),
             refinements=np.int64(self.refinements),
+            integrator=np.str_(self.problem.settings.integrator if self.problem is not None else ""),
+            segments=np.int64(self.problem.settings.segments if self.problem is not None else 1),
+            automatic=np.bool_(self.problem is not None and self.problem.settings.automatic),
+            discretization=np.str_(self.discretization),
             steps=np.int64(self.problem.settings.steps if self.problem is not None else len(self.t) - 1),
             penalty=np.float64(self.penalty), state_labels=np.array(self.state_labels),
             cost=np.float64(self.cost), costs=np.asarray(self.costs, dtype=float),
