@@ -69,9 +69,11 @@ class GridCheck:
     error by Richardson extrapolation, |e_(N/2) - e_N| / (2^p - 1) on the state's rows (the
     defects and the goal's; the penalty's own quadrature is left to the dense re-simulation,
     which measures the bounds themselves).  It returns the factor by which the steps must grow
-    for that error to fall below ``AIM`` of the tolerance, or None where the grid is fine.  An
-    estimate from a half grid that is itself far from its asymptotic regime overstates the error:
-    the check errs on the side of a finer grid.
+    for that error to fall below ``AIM`` of the tolerance, or None where the grid is fine.  On
+    the acrobot's plan the estimate is within a factor 15 of the true error from 300 steps on
+    (tests/test_discretization.py); on coarser grids, where neither grid is near its asymptotic
+    regime, it understates the error (80 steps: 0.07 for 4.7) but still far exceeds the aim, so
+    the steps grow by the largest factor, and the next check judges again.
     """
 
     def __init__(self, planner):

@@ -1,0 +1,162 @@
+"""The automatic discretization (uaplan/discretization.py): who chooses, what is chosen, how the
+grid follows the motion, and that every shipped example plans without its discretization keys."""
+
+import os
+
+import numpy as np
+import pytest
+import yaml
+
+from conftest import EXAMPLES
+from uaplan import FourierBasis, Problem, SolverSettings, load_task, plan, task_from_mapping, verify
+from uaplan.discretization import AUTOMATIC, KEYS, PINNED, GridCheck, automatic_steps
+from uaplan.errors import ProblemError
+from uaplan.planner import ImbalancedJacobianPlanner
+from uaplan.result import RESULT_SAMPLES
+from uaplan.shooting import ShootingMap
+
+RESTARTS = {"rr_friction_restarts.yaml": 4}
+TASKS = sorted(n for n in os.listdir(EXAMPLES) if n.endswith(".yaml"))
+
+
+def stripped(name: str) -> dict:
+    """The example's task with its discretization keys removed."""
+    with open(os.path.join(EXAMPLES, name)) as f:
+        data = yaml.safe_load(f)
+    solver = {k: v for k, v in (data.get("solver") or {}).items() if k not in KEYS}
+    data.pop("solver", None)
+    if solver:
+        data["solver"] = solver
+    return data
+
+
+# ---- who chooses ------------------------------------------------------------------------------
+def test_no_discretization_key_is_automatic_and_any_key_pins_todays_defaults():
+    auto = SolverSettings()
+    assert auto.automatic and {k: getattr(auto, k) for k in KEYS} == AUTOMATIC
+    for key, value in (("steps", 1000), ("integrator", "rk8"), ("segments", 2), ("kernel", "python")):
+        pinned = SolverSettings(**{key: value})
+        assert not pinned.automatic
+        assert {k: getattr(pinned, k) for k in KEYS} == {**PINNED, key: value}
+    # other settings do not pin
+    assert SolverSettings(gamma=0.2, tolerance=1e-7, max_iterations=50).automatic
+
+
+def test_replace_pins_as_the_constructor_would():
+    auto = SolverSettings(gamma=0.3)
+    assert auto.replace(steps=60) == SolverSettings(gamma=0.3, steps=60)  # rk4 x 60, single shooting
+    assert auto.replace(gamma=0.4).automatic  # not a discretization key
+    pinned = SolverSettings(integrator="rk8", steps=40, segments=4)
+    assert pinned.replace(steps=80) == SolverSettings(integrator="rk8", steps=80, segments=4)
+    assert auto.replace(steps=80, automatic=True).automatic  # the planner's own refinement
+
+
+def test_automatic_must_be_a_bool():
+    with pytest.raises(ProblemError, match="True or False") as info:
+        SolverSettings(automatic="yes")
+    assert info.value.argument == "automatic"
+
+
+def test_a_task_file_that_names_steps_still_gets_rk4_single_shooting(tmp_path):
+    data = stripped("rr_friction.yaml")
+    data["solver"] = {"steps": 1000}
+    s = task_from_mapping(data, base_dir=EXAMPLES).problem.settings
+    assert (s.integrator, s.steps, s.segments, s.kernel, s.automatic) == ("rk4", 1000, 1, "auto", False)
+    s = task_from_mapping(stripped("rr_friction.yaml"), base_dir=EXAMPLES).problem.settings
+    assert (s.integrator, s.steps, s.segments, s.automatic) == ("rk8", 40, 4, True)
+
+
+def test_the_automatic_grid_sees_every_basis_function():
+    robot = load_task(os.path.join(EXAMPLES, "rr_friction.yaml")).problem.robot
+    problem = Problem(robot, np.zeros(4), [0, 0, 0.5, 0], FourierBasis(30, 2.0))  # 61 functions
+    assert problem.settings.steps == automatic_steps(61, 4) == 124 and problem.settings.automatic
+    with pytest.raises(ProblemError, match="at least the 61 basis functions"):
+        Problem(robot, np.zeros(4), [0, 0, 0.5, 0], FourierBasis(30, 2.0), settings=SolverSettings(steps=40))
+
+
+# ---- the grid's check -------------------------------------------------------------------------
+def test_the_check_estimates_the_grids_own_error_and_asks_for_the_steps_it_needs():
+    """At the acrobot's plan, against the true end-point error of an N-step grid (the dense
+    re-simulation's end state): the half-grid estimate says "refine" exactly where that error
+    exceeds a tenth of the tolerance, is within a factor 15 of it where the grids are in their
+    asymptotic regime (300 steps on), and the growth it asks for would bring it to the aim."""
+    task = load_task(os.path.join(EXAMPLES, "acrobot_swing_up.yaml"))
+    lam = plan(task.problem).lam
+    dense = verify(task.problem, lam).x[-1]
+    aim = 0.1 * task.problem.settings.tolerance
+    for steps in (80, 150, 300, 600, 1200):
+        problem = task.problem.with_settings(steps=steps, automatic=True)
+        planner = ImbalancedJacobianPlanner(problem)
+        shooting = ShootingMap(problem, 1)
+        evaluation = shooting(lam)
+        true = float(np.linalg.norm(evaluation.final_state - dense))
+        half = ShootingMap(problem, 1, steps=steps // 2)(lam)
+        estimate = float(np.linalg.norm(half.final_state - evaluation.final_state)) / (2.0 ** 8 - 1.0)
+        assert (estimate > aim) == (true > aim), (steps, true, estimate)
+        if steps >= 300:
+            assert true / 15 < estimate < 15 * true, (steps, true, estimate)
+        growth = GridCheck(planner).growth(shooting, lam, evaluation)
+        if estimate > aim:
+            assert growth is not None and 2.0 <= growth <= 16.0
+            assert growth in (2.0, 16.0) or estimate / growth ** 8 == pytest.approx(aim, rel=1e-9)
+        else:
+            assert growth is None
+
+
+def test_a_pinned_grid_is_never_checked_or_refined_mid_run():
+    problem = load_task(os.path.join(EXAMPLES, "acrobot_swing_up.yaml")).problem.with_settings(steps=100)
+    steps = set()
+    plan(problem.with_settings(max_iterations=15, refinements=0), callback=lambda it: steps.add(it.steps))
+    assert steps == {100}
+
+
+def test_the_grid_follows_a_violent_motion_and_the_plan_verifies():
+    problem = task_from_mapping(stripped("acrobot_swing_up.yaml"), base_dir=EXAMPLES).problem
+    steps = []
+    result = plan(problem, callback=lambda it: steps.append(it.steps))
+    assert result.success, result.message
+    assert steps[0] == 40 and steps[-1] == result.problem.settings.steps >= 400  # 914 against 600 tuned
+    assert steps == sorted(steps)  # only ever finer
+    assert result.iterations < 40  # on 40 steps throughout: 695
+
+
+# ---- the result ------------------------------------------------------------------------------
+def test_a_coarse_grids_result_is_sampled_from_the_dense_resimulation():
+    problem = task_from_mapping(stripped("pr_friction.yaml"), base_dir=EXAMPLES).problem
+    result = plan(problem)
+    assert result.success and result.problem.settings.steps < RESULT_SAMPLES
+    assert result.t.shape == (RESULT_SAMPLES + 1,) and result.t[0] == 0 and result.t[-1] == result.horizon
+    v = result.verification
+    rows = np.searchsorted(v.t, result.t)
+    np.testing.assert_array_equal(result.t, v.t[rows])
+    np.testing.assert_array_equal(result.x, v.x[rows])
+    coefficients = result.lam.reshape(problem.robot.m, -1)
+    np.testing.assert_allclose(result.u, problem.basis.values(result.t) @ coefficients.T, atol=1e-12)
+    assert result.tau.shape == result.u.shape and np.all(np.isfinite(result.tau))
+    assert "(automatic)" in result.discretization and "discretization: rk8 x" in result.summary()
+    # a fine pinned grid keeps its own samples
+    fine = plan(load_task(os.path.join(EXAMPLES, "pr_friction.yaml")).problem)
+    assert fine.t.shape == (1001,) and not fine.problem.settings.automatic
+
+
+def test_the_result_file_records_the_discretization(tmp_path):
+    problem = task_from_mapping(stripped("rr_friction.yaml"), base_dir=EXAMPLES).problem
+    result = plan(problem)
+    result.save(tmp_path / "r.npz")
+    with np.load(tmp_path / "r.npz") as saved:
+        assert bool(saved["automatic"]) and str(saved["integrator"]) == "rk8"
+        assert int(saved["segments"]) == result.problem.settings.segments
+        assert int(saved["steps"]) == result.problem.settings.steps
+        assert str(saved["discretization"]) == result.discretization
+
+
+# ---- every example without its keys -----------------------------------------------------------
+@pytest.mark.slow
+@pytest.mark.parametrize("name", TASKS)
+def test_every_example_without_its_discretization_keys_converges_and_verifies(name):
+    problem = task_from_mapping(stripped(name), base_dir=EXAMPLES).problem
+    assert problem.settings.automatic
+    result = plan(problem, restarts=RESTARTS.get(name, 1))
+    assert result.success, f"{name}: {result.message}"
+    v = result.verification
+    assert v.terminal_error < problem.settings.tolerance and v.bounds_held
