@@ -193,13 +193,22 @@ def agrees(compiled, system, states, controls) -> bool:
     return True
 
 
+def spread(rows: int, columns: int) -> np.ndarray:
+    """``rows`` points spread over [-1, 1]^columns, the same on every call: a Weyl sequence,
+    frac(k sqrt(p_j)) over the primes p_j, so that no two coordinates move together (and
+    numpy.random, 27 ms of import, is not needed for it)."""
+    primes = [p for p in range(2, 8 * columns + 8) if all(p % d for d in range(2, int(p ** 0.5) + 1))][:columns]
+    k = np.arange(1, rows + 1)[:, None]
+    return 2.0 * np.mod(k * np.sqrt(np.array(primes, float))[None, :], 1.0) - 1.0
+
+
 def spot_check(compiled, robot) -> bool:
-    """Whether the compiled dynamics match the Python model's at a few seeded random states."""
+    """Whether the compiled dynamics match the Python model's at a few states and controls
+    spread over [-1, 1] (:func:`spread`)."""
     from .control_system import ControlSystem
 
-    rng = np.random.default_rng(1)
-    states = rng.uniform(-1.0, 1.0, (SPOT_CHECKS, robot.state_dim))
-    controls = rng.uniform(-1.0, 1.0, (SPOT_CHECKS, robot.m))
+    points = spread(SPOT_CHECKS, robot.state_dim + robot.m)
+    states, controls = points[:, :robot.state_dim], points[:, robot.state_dim:]
     return agrees(compiled, ControlSystem(robot), states, controls)
 
 

@@ -325,7 +325,8 @@ class ImbalancedJacobianPlanner:
         margins = [b.margin(b.values(x, u)) for b in bounds if not b.needs_torque]
         if any(b.needs_torque for b in bounds):
             system = self.problem.system
-            pick = np.unique(np.linspace(0, len(trajectory.t) - 1, self._TORQUE_SAMPLES).astype(int))
+            pick = np.linspace(0, len(trajectory.t) - 1, self._TORQUE_SAMPLES).astype(int)
+            pick = pick[np.r_[True, np.diff(pick) > 0]]  # (not np.unique: it imports numpy.ma)
             tau = np.array([system.torque(x[k], u[k]) for k in pick])
             margins += [b.margin(b.values(x[pick], u[pick], tau)) for b in bounds if b.needs_torque]
         return min(margins, default=math.inf)

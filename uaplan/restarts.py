@@ -29,8 +29,10 @@ def initial_guesses(problem: Problem, count: int, seed: int = 0) -> list[np.ndar
     """
     validation.integer("restarts", count, 1, limits.RESTARTS)
     validation.integer("seed", seed, 0, limits.SEED)
-    rng = np.random.default_rng(seed)
     base = np.asarray(problem.initial, float)
+    if count == 1:
+        return [base]  # (numpy.random is not imported for nothing: 27 ms)
+    rng = np.random.default_rng(seed)
     scale = max(1.0, float(np.abs(base).max()))
     return [base] + [base + scale * rng.standard_normal(base.size) for _ in range(count - 1)]
 

@@ -50,6 +50,20 @@ MESSAGES = {
 }
 
 
+def torques(problem, x: np.ndarray, u: np.ndarray) -> np.ndarray:
+    """The torques of the feedback law (3) at the rows of x and u (K, m): in one call of the
+    compiled kernel where the problem allows it (a result's 1001 samples: about 1 ms against
+    50 ms of Python), else the Python model's, row by row."""
+    from .kernel import select
+
+    x, u = np.asarray(x, float), np.asarray(u, float)
+    compiled = None if problem.settings.kernel == "python" else select(problem.robot, "auto")
+    if compiled is not None:
+        return np.asarray(compiled.torques(x, u)).reshape(u.shape)
+    system = problem.system
+    return np.array([system.torque(xk, uk) for xk, uk in zip(x, u)]).reshape(u.shape)
+
+
 #: A result's t, x, u and tau have at least this many intervals: where the planning grid is
 #: coarser (the automatic rk8 grid: 40-80 steps), they are the dense re-simulation's samples.
 RESULT_SAMPLES = 1000
@@ -61,7 +75,8 @@ def _samples(problem, lam, trajectory: Trajectory, verification: Verification):
     re-simulation's samples with the controls u = P(t) lambda there."""
     if len(trajectory.t) > RESULT_SAMPLES or not verification.success:
         return trajectory.t, trajectory.x, trajectory.u
-    pick = np.unique(np.round(np.linspace(0, len(verification.t) - 1, RESULT_SAMPLES + 1)).astype(int))
+    pick = np.round(np.linspace(0, len(verification.t) - 1, RESULT_SAMPLES + 1)).astype(int)
+    pick = pick[np.r_[True, np.diff(pick) > 0]]  # (not np.unique: it imports numpy.ma, 70 ms)
     t = np.array(verification.t[pick])
     coefficients = np.asarray(lam, float).reshape(problem.robot.m, problem.basis.n_functions)
     return t, np.array(verification.x[pick]), problem.basis.values(t) @ coefficients.T
@@ -133,8 +148,7 @@ class PlanResult:
         if self.problem is None or not np.all(np.isfinite(self.x)):
             tau = np.full_like(self.u, np.nan)
         else:
-            system = self.problem.system
-            tau = np.array([system.torque(x, u) for x, u in zip(self.x, self.u)]).reshape(self.u.shape)
+            tau = torques(self.problem, self.x, self.u)
         tau.setflags(write=False)
         return tau
 

@@ -62,6 +62,19 @@ class Kernel {
     return py::make_tuple(r.X, r.end, tau, r.evaluations, py::none());
   }
 
+  // The torques tau of (3) at the rows of X and U (a result's samples: one call, not one per row).
+  Matrix torques(const Matrix& X, const Matrix& U) {
+    if (X.rows() != U.rows() || X.cols() != system_.state_dim() || U.cols() != system_.control_dim())
+      throw std::invalid_argument("torques: X (K, 2n) and U (K, m) expected");
+    Matrix tau(X.rows(), system_.control_dim());
+    Vector dx(system_.state_dim());
+    for (Index k = 0; k < X.rows(); ++k) {
+      system_.dynamics(X.row(k).transpose(), U.row(k).transpose(), dx, false, true);
+      tau.row(k) = system_.tau().transpose();
+    }
+    return tau;
+  }
+
   // x' = f(x) + G(x) u at one state (for the spot check against the Python model).
   Vector derivative(const Vector& x, const Vector& u) {
     Vector dx(system_.state_dim());
@@ -106,5 +119,6 @@ PYBIND11_MODULE(_kernel, module) {
                     const IndexVector&>())
       .def("integrate", &Kernel::integrate)
       .def("resimulate", &Kernel::resimulate)
+      .def("torques", &Kernel::torques)
       .def("derivative", &Kernel::derivative);
 }
