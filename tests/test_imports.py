@@ -9,6 +9,8 @@ import os
 import subprocess
 import sys
 
+import pytest
+
 from conftest import EXAMPLES
 
 #: Never imported by ``import uaplan.cli`` (the interpreter and argparse are all it needs).
@@ -17,7 +19,8 @@ NOT_AT_IMPORT = ("numpy", "pinocchio", "scipy", "matplotlib", "meshcat", "yaml",
 #: Never imported by a plain ``uaplan solve`` (no --plot, --html or --play; Fourier basis, the
 #: default dense re-simulation).
 NOT_IN_SOLVE = ("scipy", "matplotlib", "meshcat", "trimesh", "yourdfpy", "uaplan.plots", "uaplan.playback",
-                "uaplan.closed_loop", "uaplan.identification")
+                "uaplan.closed_loop", "uaplan.identification",
+                "numpy.ma", "numpy.random")  # (70 and 27 ms: np.unique and a seeded generator pulled them in)
 
 
 def _modules(code: str, cwd) -> list[str]:
@@ -44,8 +47,9 @@ def test_importing_uaplan_is_lazy_and_every_name_still_resolves(tmp_path):
     assert set(uaplan.__all__) - {"__version__"} <= set(dir(uaplan))
 
 
-def test_a_plain_solve_imports_no_plotting_no_playback_and_no_scipy(tmp_path):
-    task = os.path.join(EXAMPLES, "pr_frictionless.yaml")
+@pytest.mark.parametrize("example", ["pr_frictionless.yaml", "rr_actuator_limits.yaml"])  # rk4 x 1000; automatic
+def test_a_plain_solve_imports_no_plotting_no_playback_and_no_scipy(tmp_path, example):
+    task = os.path.join(EXAMPLES, example)
     code = (f"from uaplan.cli import main\n"
             f"assert main(['solve', {task!r}, '-o', 'r.npz', '--quiet']) == 0")
     modules = _modules(code, tmp_path)

@@ -119,3 +119,31 @@ def test_a_kernel_whose_dynamics_disagree_is_not_used():
     heavier = pr_robot(0.02)
     heavier.model.inertias[2].mass = 0.2  # the compiled model is built from this one, the check from robot's
     assert not kernel.spot_check(kernel.compiled_kernel(heavier), robot)
+
+
+@pytest.mark.parametrize("name", ROBOTS)
+def test_the_kernels_torques_equal_the_python_models_row_by_row(name, rng):
+    from uaplan import ControlSystem, kernel
+    from uaplan.result import torques
+
+    robot = ROBOTS[name]()  # (the acrobot's and pendubot's URDF friction is on the active joint too)
+    compiled = kernel.compiled_kernel(robot)
+    system = ControlSystem(robot)
+    X = rng.uniform(-1.0, 1.0, (25, robot.state_dim))
+    U = rng.uniform(-2.0, 2.0, (25, robot.m))
+    expected = np.array([system.torque(x, u) for x, u in zip(X, U)])
+    np.testing.assert_allclose(compiled.torques(X, U), expected, rtol=1e-10, atol=1e-10)
+    problem = Problem(robot, np.zeros(robot.state_dim), np.zeros(robot.state_dim), FourierBasis(2, 1.0))
+    np.testing.assert_allclose(torques(problem, X, U), expected, rtol=1e-10, atol=1e-10)
+    with pytest.raises(ValueError, match="torques"):
+        compiled.torques(X, U[:3])
+
+
+def test_the_spot_checks_points_are_spread_and_the_same_on_every_call():
+    from uaplan.kernel import spread
+
+    points = spread(64, 5)
+    assert points.shape == (64, 5) and np.all(np.abs(points) < 1.0)
+    np.testing.assert_array_equal(points, spread(64, 5))
+    assert np.abs(np.corrcoef(points.T) - np.eye(5)).max() < 0.2  # no two coordinates move together
+    assert np.all(points.std(axis=0) > 0.5)  # a uniform spread over [-1, 1]: std 0.577

@@ -52,6 +52,7 @@ end point in every direction, and (19) has no direction to offer.
 from __future__ import annotations
 
 import math
+import statistics
 import time
 from typing import Callable
 
@@ -234,7 +235,7 @@ class ImbalancedJacobianPlanner:
             if patience is not None and progressed >= patience:
                 return Status.STALLED, z, evaluation
             if crawl is not None and taken >= crawl[0] and \
-                    float(np.median([factor for _, factor, _ in history[-crawl[0]:]])) < crawl[1]:
+                    statistics.median(factor for _, factor, _ in history[-crawl[0]:]) < crawl[1]:  # (np.median imports numpy.ma)
                 return Status.STALLED, z, evaluation
             J = self.jacobian(evaluation)
             d = self.direction(J, e, z)
