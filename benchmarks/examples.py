@@ -1,8 +1,12 @@
 """Baseline timings of the shipped examples: iterations, wall time, time per iteration, verification.
 
     python benchmarks/examples.py [--repeats N] [examples/*.yaml ...]
+    python benchmarks/examples.py --defaults [--repeats 9]
 
-Prints one table row per task.  Speed targets are shown here, never asserted in tests.
+Prints one table row per task.  ``--defaults`` plans every task twice per repeat, interleaved: with
+its own settings ("tuned") and with its discretization keys (integrator, steps, segments, kernel)
+removed, uaplan's own choice; it prints both medians and their ratio.  Speed targets are shown
+here, never asserted in tests.
 """
 
 from __future__ import annotations
@@ -42,12 +46,62 @@ def run(path: str, repeats: int) -> dict:
     }
 
 
+KEYS = ("integrator", "steps", "segments", "kernel")
+
+
+def without_keys(path: str) -> "uaplan.Task":
+    """The task at ``path`` with its discretization keys removed."""
+    import yaml
+
+    with open(path) as f:
+        data = yaml.safe_load(f)
+    solver = {k: v for k, v in (data.get("solver") or {}).items() if k not in KEYS}
+    data.pop("solver", None)
+    if solver:
+        data["solver"] = solver
+    return uaplan.task_from_mapping(data, base_dir=os.path.dirname(os.path.abspath(path)))
+
+
+def defaults(tasks: list[str], repeats: int) -> None:
+    """Tuned settings against uaplan's own choice, interleaved repeat by repeat."""
+    print(f"median of {repeats} interleaved runs, planning plus verification; 'defaults': the task without "
+          f"{', '.join(KEYS)}")
+    header = (f"{'task':28s} {'tuned':22s} {'iter':>5s} {'time [s]':>9s}   {'defaults (final grid)':32s} "
+              f"{'iter':>5s} {'time [s]':>9s} {'ratio':>6s}")
+    print(header)
+    print("-" * len(header))
+    for path in tasks:
+        name = os.path.basename(path)
+        problems = {"tuned": uaplan.load_task(path).problem, "defaults": without_keys(path).problem}
+        times: dict[str, list[float]] = {k: [] for k in problems}
+        results = {}
+        for _ in range(repeats):
+            for label, problem in problems.items():
+                started = time.perf_counter()
+                results[label] = uaplan.plan(problem, restarts=RESTARTS.get(name, 1))
+                times[label].append(time.perf_counter() - started)
+        tuned, auto = results["tuned"], results["defaults"]
+        t, a = statistics.median(times["tuned"]), statistics.median(times["defaults"])
+
+        def grid(result) -> str:
+            s = result.problem.settings
+            return f"{s.integrator} x {s.steps}" + (f" x {s.segments}" if s.segments > 1 else "")
+        flag = lambda r: "" if r.success else f" {r.status.value}"  # noqa: E731
+        print(f"{name:28s} {grid(tuned) + flag(tuned):22s} {tuned.iterations:5d} {t:9.3f}   "
+              f"{grid(auto) + flag(auto):32s} {auto.iterations:5d} {a:9.3f} {a / t:6.2f}", flush=True)
+
+
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("tasks", nargs="*", help="task files (default: every examples/*.yaml)")
     parser.add_argument("--repeats", type=int, default=1)
+    parser.add_argument("--defaults", action="store_true",
+                        help="each task with its settings and without its discretization keys, interleaved")
     args = parser.parse_args()
     tasks = args.tasks or sorted(glob.glob(os.path.join(EXAMPLES, "*.yaml")))
+    if args.defaults:
+        defaults(tasks, args.repeats)
+        return
     print(f"uaplan {uaplan.__version__}, Python {platform.python_version()}, {platform.machine()}, "
           f"{os.cpu_count()} cores; median of {args.repeats} run(s), planning plus verification")
     header = f"{'task':28s} {'status':10s} {'tries':>5s} {'iter':>5s} {'time [s]':>9s} {'ms/iter':>8s} {'verified error':>15s}  worst bound"
