@@ -27,18 +27,22 @@ defaults for the rest: ``steps: 1000`` is 1000 rk4 steps of single shooting, nev
 from __future__ import annotations
 
 import math
+from typing import TYPE_CHECKING
 
 import numpy as np
 
 from .integrators import INTEGRATORS
 
+if TYPE_CHECKING:
+    from .shooting import ShootingMap
+
 #: The keys that choose the discretization: naming any of them pins it.
 KEYS = ("integrator", "steps", "segments", "kernel")
 #: Where uaplan chooses: the start of the automatic discretization.
-AUTOMATIC = {"integrator": "rk8", "steps": 40, "segments": 4, "kernel": "auto"}
+AUTOMATIC: dict[str, str | int] = {"integrator": "rk8", "steps": 40, "segments": 4, "kernel": "auto"}
 #: Where the task names some key: the defaults of the keys it leaves out (the paper's RK4 x 1000
 #: single shooting).
-PINNED = {"integrator": "rk4", "steps": 1000, "segments": 1, "kernel": "auto"}
+PINNED: dict[str, str | int] = {"integrator": "rk4", "steps": 1000, "segments": 1, "kernel": "auto"}
 #: The automatic grid has at least this many steps per basis function.
 FUNCTION_STEPS = 2
 #: A checked grid is fine while its error is below this fraction of the tolerance.
@@ -50,7 +54,7 @@ GROWTH = (2.0, 16.0)
 def automatic_steps(functions: int, segments: int) -> int:
     """The automatic start grid for a basis of ``functions`` functions: ``AUTOMATIC['steps']``,
     at least ``FUNCTION_STEPS`` per function, a multiple of the segments."""
-    steps = max(AUTOMATIC["steps"], FUNCTION_STEPS * functions)
+    steps = max(int(AUTOMATIC["steps"]), FUNCTION_STEPS * functions)
     return segments * math.ceil(steps / segments)
 
 
@@ -78,7 +82,7 @@ class GridCheck:
 
     def __init__(self, planner):
         self.planner = planner
-        self._coarse: dict[tuple[int, int], object] = {}
+        self._coarse: dict[tuple[int, int], ShootingMap] = {}
 
     def growth(self, shooting, z: np.ndarray, evaluation) -> float | None:
         from .shooting import ShootingMap

@@ -234,8 +234,9 @@ class ImbalancedJacobianPlanner:
                 return Status.CONVERGED, z, evaluation
             if patience is not None and progressed >= patience:
                 return Status.STALLED, z, evaluation
+            # (the stdlib's median: np.median imports numpy.ma)
             if crawl is not None and taken >= crawl[0] and \
-                    statistics.median(factor for _, factor, _ in history[-crawl[0]:]) < crawl[1]:  # (np.median imports numpy.ma)
+                    statistics.median(factor for _, factor, _ in history[-crawl[0]:]) < crawl[1]:
                 return Status.STALLED, z, evaluation
             J = self.jacobian(evaluation)
             d = self.direction(J, e, z)

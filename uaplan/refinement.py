@@ -52,7 +52,8 @@ def solve_refining(problem: Problem, callback: Callable[[Iteration], object] | N
             factor = min(16.0, max(2.0, (missed / (REFINE_AIM * settings.tolerance)) ** (1.0 / order)))
         refined = math.ceil(factor * settings.steps)
         try:  # a grid beyond the steps or grid-table limits is not tried
-            finer = problem.with_settings(steps=refined, segments=1, automatic=settings.automatic).starting_from(result.lam, result.horizon)
+            finer = problem.with_settings(steps=refined, segments=1, automatic=settings.automatic)
+            finer = finer.starting_from(result.lam, result.horizon)
         except ProblemError:
             break
         previous = missed
