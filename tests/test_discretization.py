@@ -160,3 +160,43 @@ def test_every_example_without_its_discretization_keys_converges_and_verifies(na
     assert result.success, f"{name}: {result.message}"
     v = result.verification
     assert v.terminal_error < problem.settings.tolerance and v.bounds_held
+
+
+def test_a_control_bound_crossed_between_the_grid_points_asks_for_a_finer_grid(rng):
+    """u = P(t) lambda needs no integration: against u sampled 100 000 times, the check says
+    "crossed" where the limit lies between the grid's maximum and the dense one, and nothing
+    where it lies above both."""
+    from uaplan import Bound
+
+    base = task_from_mapping(stripped("pr_frictionless.yaml"), base_dir=EXAMPLES).problem
+    lam = rng.normal(size=base.parameter_size)
+    grid_u = ShootingMap(base, 4)(ShootingMap(base, 4).initial_point(lam, None)).trajectory.u[:, 0]
+    dense_u = base.basis.values(np.linspace(0.0, base.horizon, 100_001)) @ lam
+    assert dense_u.max() > grid_u.max() + 1e-3  # this lambda peaks between the grid's points
+    for upper, crossed in ((0.5 * (grid_u.max() + dense_u.max()), True), (dense_u.max() + 0.1, False)):
+        bound = Bound(0, -1e3, upper, "cart.acceleration", kind="control")
+        problem = Problem(base.robot, base.start, base.goal, base.basis, [bound], lam)
+        planner = ImbalancedJacobianPlanner(problem)
+        shooting = planner.shooting_map
+        z = shooting.initial_point(lam, None)
+        assert GridCheck(planner)._control_bound_crossed_between(z, shooting(z)) is crossed
+
+
+def test_a_time_optimal_plan_on_its_acceleration_bound_gets_a_grid_that_sees_it():
+    problem = task_from_mapping(stripped("pr_min_time.yaml"), base_dir=EXAMPLES).problem
+    result = plan(problem)
+    assert result.success, result.message
+    assert result.refinements == 0 and result.problem.settings.steps >= 80  # 40 steps cross it by 0.06
+    (acceleration,) = [b for b in result.verification.bounds if b.label == "cart.acceleration"]
+    assert acceleration.held and acceleration.margin < 0.5  # it rides the bound
+
+
+def test_the_next_initial_guess_keeps_what_the_last_one_learned():
+    """rr_friction_restarts.yaml without its keys: the first guess hands multiple shooting over
+    and stalls; the second starts on single shooting, as the pinned task does, and converges in
+    as many iterations."""
+    pinned = plan(load_task(os.path.join(EXAMPLES, "rr_friction_restarts.yaml")).problem, restarts=4)
+    result = plan(task_from_mapping(stripped("rr_friction_restarts.yaml"), base_dir=EXAMPLES).problem, restarts=4)
+    assert result.success and result.attempts == pinned.attempts == 2
+    assert result.problem.settings.segments == 1 and result.problem.settings.automatic
+    assert result.iterations == pinned.iterations

@@ -49,6 +49,8 @@ FUNCTION_STEPS = 2
 AIM = 0.1
 #: A check grows the steps at least this and at most this many times.
 GROWTH = (2.0, 16.0)
+#: Control bounds are checked between the grid's points at this many samples per step.
+CONTROL_SAMPLES = 20
 
 
 def automatic_steps(functions: int, segments: int) -> int:
@@ -83,6 +85,7 @@ class GridCheck:
     def __init__(self, planner):
         self.planner = planner
         self._coarse: dict[tuple[int, int], ShootingMap] = {}
+        self._phi: dict[int, np.ndarray] = {}  # basis values on CONTROL_SAMPLES per step
 
     def growth(self, shooting, z: np.ndarray, evaluation) -> float | None:
         from .shooting import ShootingMap
@@ -103,5 +106,24 @@ class GridCheck:
         difference = planner.error(coarse)[:rows] - planner.error(evaluation)[:rows]
         shortfall = float(np.linalg.norm(difference)) / (2.0 ** order - 1.0) / (AIM * settings.tolerance)
         if not shortfall > 1.0:
-            return None
+            return GROWTH[0] if self._control_bound_crossed_between(z, evaluation) else None
         return min(GROWTH[1], max(GROWTH[0], shortfall ** (1.0 / order)))
+
+    def _control_bound_crossed_between(self, z: np.ndarray, evaluation) -> bool:
+        """Whether u = P(t) lambda, which needs no integration, crosses a control bound between
+        the grid's points while it holds at them: the penalty's quadrature on this grid cannot
+        see the crossing (a time-optimal plan riding its acceleration bound on 40 steps crosses
+        it by 0.06 between them), so the grid is too coarse for the bound."""
+        from .constraints import ControlBound
+
+        problem = self.planner.problem
+        bounds = [b for b in problem.bounds if isinstance(b, ControlBound)]
+        if not bounds:
+            return False
+        samples = CONTROL_SAMPLES * self.planner.settings.steps + 1
+        if samples not in self._phi:  # every basis is one of t / T: the same on a free horizon's T
+            basis = problem.basis
+            self._phi[samples] = basis.values(np.linspace(0.0, basis.horizon, samples))
+        lam = np.asarray(z[: problem.parameter_size]).reshape(problem.robot.m, problem.basis.n_functions)
+        dense, grid = self._phi[samples] @ lam.T, evaluation.trajectory.u
+        return any(b.margin(b.values(None, dense)) < 0.0 <= b.margin(b.values(None, grid)) for b in bounds)

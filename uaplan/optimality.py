@@ -257,18 +257,18 @@ def optimize(planner, lam: np.ndarray, evaluation, history: list, budget: int):
             return (Status.SUBOPTIMAL if norm <= settings.tolerance else Status.STALLED), lam, evaluation, measure
         new_lam, evaluation, new = found
         first = min(1.0, WARM * alpha)
+        (_, rows), (_, new_rows) = m.rows(with_penalty), new.rows(with_penalty)
+        if new_rows.shape == rows.shape:  # (the curvature on one grid, before any refinement)
+            mu = nu[: rows.shape[0]]  # (a free horizon's bound row is linear: no curvature)
+            H = bfgs(H, new_lam - lam, (new.g + new_rows.T @ mu) - (m.g + rows.T @ mu))
         finer = planner.check_grid(shooting, new_lam, evaluation)
-        if finer is not None:  # the automatic grid, refined for the motion: the step is judged there
+        if finer is not None:  # the automatic grid, refined for the motion: on from here on it
             shooting = finer
             back = restore(planner, new_lam, shooting(new_lam, jacobian=True))
             if back is None:
                 return Status.STALLED, lam, shooting(lam, jacobian=True), measure
             new_lam, evaluation, _ = back
             new = model(planner, evaluation)
-        (_, rows), (_, new_rows) = m.rows(with_penalty), new.rows(with_penalty)
-        if new_rows.shape == rows.shape:
-            mu = nu[: rows.shape[0]]  # (a free horizon's bound row is linear: no curvature)
-            H = bfgs(H, new_lam - lam, (new.g + new_rows.T @ mu) - (m.g + rows.T @ mu))
         lam, m = new_lam, new
         if planner.record(evaluation, alpha, trials, "optimization", history, optimality(m, with_penalty, bound_row)):
             return Status.STOPPED, lam, evaluation, optimality(m, with_penalty, bound_row)

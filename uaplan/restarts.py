@@ -37,6 +37,19 @@ def initial_guesses(problem: Problem, count: int, seed: int = 0) -> list[np.ndar
     return [base] + [base + scale * rng.standard_normal(base.size) for _ in range(count - 1)]
 
 
+def learned(settings, result: PlanResult):
+    """The settings the next initial guess starts from after ``result`` failed: the same, except
+    that an automatic discretization keeps what the attempt learned of the problem - the grid it
+    refined to (the motion needs it), and single shooting where multiple shooting handed over
+    (its history has a restart beyond lambda0's and the refinements')."""
+    if not settings.automatic or result.problem is None:
+        return settings
+    restarts = int(np.count_nonzero(result.step_sizes == 0)) - 1 - result.refinements
+    segments = 1 if restarts > 0 else settings.segments
+    steps = max(settings.steps, result.problem.settings.steps)
+    return settings.replace(steps=steps, segments=segments, automatic=True)
+
+
 def plan(
     problem: Problem,
     callback: Callable[[Iteration], object] | None = None,
@@ -79,8 +92,9 @@ def plan(
     guesses = initial_guesses(problem, restarts, seed)
     started = time.perf_counter()
     results, iterations = [], 0
+    settings = problem.settings
     for attempt, guess in enumerate(guesses, start=1):
-        trial = problem if attempt == 1 else replace(problem, initial=guess)
+        trial = problem if attempt == 1 else replace(problem, initial=guess, settings=settings)
         try:
             numbered = None if callback is None else (lambda it, k=attempt: callback(it._replace(attempt=k)))
             result = solve_refining(trial, numbered, on_refine)
@@ -96,5 +110,6 @@ def plan(
         if result.success or result.status is Status.STOPPED:
             return result
         results.append(result)
+        settings = learned(settings, result)
     best = min(results, key=lambda r: r.error_norms[-1] if r.error_norms.size else math.inf)
     return replace(best, attempts=attempt, total_iterations=iterations, total_elapsed=time.perf_counter() - started)
