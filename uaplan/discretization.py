@@ -12,11 +12,13 @@ the shipped examples (benchmarks/README.md, "Fast by default"):
 * **A grid that follows the motion.**  A coarse grid fine for lambda0's gentle motion is not fine
   for a violent swing-up, and an iteration on a grid too coarse for its motion follows a map that
   is not the robot's (the acrobot on 40 steps: 695 iterations; on 400: 8).  So the automatic
-  grid is checked (:class:`GridCheck`) at lambda0 and every ``CHECK_EVERY`` iterations: the
-  extended error on the grid and on one twice as fine differ by the grid's own error (for a
-  p-th order scheme by 1 - 2^-p of it); where that exceeds ``AIM`` of the tolerance, the steps
-  grow as the order predicts, and the iteration continues from the same unknowns on the finer
-  grid.  A run that converges in fewer iterations is checked once, at lambda0.
+  grid is checked (:class:`GridCheck`) at lambda0 and after every step short of a full
+  Gauss-Newton one (after a full step the iterate is in the quadratic phase, its motion
+  settling): the grid's own error is estimated from a forward pass on a grid half as fine;
+  where it exceeds ``AIM`` of the tolerance, or a control bound is crossed between the grid's
+  points, the steps grow as the order predicts and the iteration goes back to the last iterate
+  the grid was fine for, on the finer grid (a step computed on a grid too coarse for its motion
+  is not one to continue from).
 * **Refinement by the dense re-simulation's verdict** (:mod:`uaplan.refinement`), as for every
   task.
 

@@ -219,7 +219,10 @@ class ImbalancedJacobianPlanner:
         progressed = 0  # iterations since the best error last fell by PROGRESS
         previous = z  # the last iterate the automatic grid was found fine for
         for taken in range(budget):
-            finer = self.check_grid(shooting, z, evaluation)
+            # checked at the start and after every step but a full Gauss-Newton one: there the
+            # linear model held, the iterate is in the quadratic phase and its motion settles
+            full_step = taken > 0 and history[-1][1] >= settings.max_step
+            finer = None if full_step else self.check_grid(shooting, z, evaluation)
             if finer is not None:  # back to the last point the grid was fine for, on the finer grid
                 shooting, settings, z = finer, self.settings, previous
                 evaluation = shooting(z, jacobian=True)
