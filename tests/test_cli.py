@@ -161,3 +161,20 @@ def test_plot_and_play_refuse_a_result_of_another_task(tmp_path, capsys):
     assert not (tmp_path / "figs").exists()
     assert main(["play", task, str(tmp_path / "none.npz"), "--html", str(tmp_path / "m.html")]) == 2
     assert "none.npz: does not exist" in capsys.readouterr().err and not (tmp_path / "m.html").exists()
+
+
+def test_check_and_solve_name_the_discretization_and_say_when_the_grid_grows(tmp_path, capsys):
+    data = yaml.safe_load(open(os.path.join(EXAMPLES, "acrobot_swing_up.yaml")))
+    del data["solver"]  # no discretization key: uaplan chooses
+    task = tmp_path / "acrobot.yaml"
+    task.write_text(yaml.safe_dump(data))
+    assert main(["check", str(task)]) == 0
+    printed = capsys.readouterr().out
+    assert "discretization: rk8 x 40 steps, 4 segments (automatic) - no discretization key given" in printed
+    assert main(["solve", str(task), "-o", str(tmp_path / "r.npz")]) == 0
+    printed = capsys.readouterr().out
+    assert "the automatic grid is too coarse for the motion: refined to" in printed
+    assert "discretization: rk8 x " in printed and "(automatic)" in printed
+    pinned = copy_example(tmp_path, "rr_friction.yaml")
+    assert main(["check", pinned]) == 0
+    assert "discretization: rk4 x 1000 steps, single shooting\n" in capsys.readouterr().out
