@@ -131,6 +131,26 @@ def test_mutated_task_files_through_solve(tmp_path_factory, capsys, path, value)
         assert after == sorted(before + ["r.npz"])
 
 
+#: BASE without its discretization keys: the automatic grid (uaplan/discretization.py), whose
+#: checks may grow it within the two iterations, under every mutation of the rest.
+AUTOMATIC = {**BASE, "solver": {k: v for k, v in BASE["solver"].items() if k not in ("steps", "integrator")}}
+AUTOMATIC_PATHS = [p for p in paths(AUTOMATIC) if p and p[0] != "objective"]
+
+
+@settings(max_examples=40, derandomize=True, deadline=None, suppress_health_check=list(HealthCheck))
+@given(path=st.sampled_from(AUTOMATIC_PATHS), value=st.sampled_from(HOSTILE))
+def test_mutated_automatic_task_files_through_solve(tmp_path_factory, capsys, path, value):
+    data = copy.deepcopy(AUTOMATIC)
+    node = data
+    for k in path[:-1]:
+        node = node[k]
+    node[path[-1]] = value
+    code, before, after = run_cli(capsys, tmp_path_factory.mktemp("fuzz"), yaml.safe_dump(data),
+                                  ["solve", "{task}", "-o", "{dir}/r.npz", "--quiet"], limit=60.0)
+    if code in (0, 1):
+        assert after == sorted(before + ["r.npz"])
+
+
 @settings(max_examples=30, derandomize=True, deadline=None, suppress_health_check=list(HealthCheck))
 @given(text=st.sampled_from([
     "robot: &r {urdf: x}\nhorizon: *r\n",
