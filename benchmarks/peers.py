@@ -151,21 +151,29 @@ def run_uaplan(case: Case, task: str | None = None, **settings):
 
 
 # ---- CasADi + IPOPT ------------------------------------------------------------------------------
+#: The paper's closed-form f + G u (Sec. 4) as CasADi source, shared by the in-process peer and
+#: the whole-process script: given ``ca``, ``x``, ``u``, the friction ``eps`` and ``pr`` (PR-bar
+#: or RR-bar), it defines ``f``.
+CLOSED_FORM = """
+if pr:
+    g, l2, m2 = 9.81, 0.2, 0.1
+    ddq2 = -g / l2 * ca.cos(x[2]) - eps * x[3] / (l2**2 * m2) + ca.sin(x[2]) / l2 * u
+else:
+    l1, l2, m2 = 0.5, 0.5, 0.5
+    ddq2 = (-3 * l1 * x[1] ** 2 * ca.sin(x[2]) / (2 * l2) - 3 * eps * x[3] / (l2**2 * m2)
+            - (3 * l1 * ca.cos(x[2]) + 2 * l2) / (2 * l2) * u)
+f = ca.Function("f", [x, u], [ca.vertcat(x[1], u, x[3], ddq2)])
+"""
+
+
 def _closed_form(case: Case, problem: uaplan.Problem):
     """f + G u of the paper's Sec. 4, symbolically; friction from the task's model."""
     import casadi as ca
 
-    robot = problem.robot
-    eps = float(robot.damping_b[0])
-    x, u = ca.SX.sym("x", 4), ca.SX.sym("u")
-    if case.task.startswith("pr"):
-        g, l2, m2 = 9.81, 0.2, 0.1
-        ddq2 = -g / l2 * ca.cos(x[2]) - eps * x[3] / (l2**2 * m2) + ca.sin(x[2]) / l2 * u
-    else:
-        l1, l2, m2 = 0.5, 0.5, 0.5
-        ddq2 = (-3 * l1 * x[1] ** 2 * ca.sin(x[2]) / (2 * l2) - 3 * eps * x[3] / (l2**2 * m2)
-                - (3 * l1 * ca.cos(x[2]) + 2 * l2) / (2 * l2) * u)
-    return ca.Function("f", [x, u], [ca.vertcat(x[1], u, x[3], ddq2)])
+    names = dict(ca=ca, x=ca.SX.sym("x", 4), u=ca.SX.sym("u"), eps=float(problem.robot.damping_b[0]),
+                 pr=case.task.startswith("pr"))
+    exec(CLOSED_FORM, names)
+    return names["f"]
 
 
 def run_casadi(case: Case, intervals: int = 100, substeps: int = 4):
@@ -225,17 +233,9 @@ import json, sys
 import casadi as ca
 import numpy as np
 c = json.loads(sys.argv[1])
-N, M, T, eps = 100, 4, c["T"], c["eps"]
+N, M, T, eps, pr = 100, 4, c["T"], c["eps"], c["pr"]
 x, u = ca.SX.sym("x", 4), ca.SX.sym("u")
-if c["pr"]:
-    g, l2, m2 = 9.81, 0.2, 0.1
-    ddq2 = -g / l2 * ca.cos(x[2]) - eps * x[3] / (l2**2 * m2) + ca.sin(x[2]) / l2 * u
-else:
-    l1, l2, m2 = 0.5, 0.5, 0.5
-    ddq2 = (-3 * l1 * x[1] ** 2 * ca.sin(x[2]) / (2 * l2) - 3 * eps * x[3] / (l2**2 * m2)
-            - (3 * l1 * ca.cos(x[2]) + 2 * l2) / (2 * l2) * u)
-f = ca.Function("f", [x, u], [ca.vertcat(x[1], u, x[3], ddq2)])
-h = T / N / M
+""" + CLOSED_FORM + """h = T / N / M
 y = x
 for _ in range(M):
     k1 = f(y, u); k2 = f(y + h / 2 * k1, u); k3 = f(y + h / 2 * k2, u); k4 = f(y + h * k3, u)

@@ -63,8 +63,9 @@ def paths(value, prefix=()):
 PATHS = [p for p in paths(BASE) if p]
 
 
-def mutate(path, value):
-    data = copy.deepcopy(BASE)
+def mutate(path, value, base=None):
+    """A copy of ``base`` (default BASE) with the entry at ``path`` set to ``value``."""
+    data = copy.deepcopy(BASE if base is None else base)
     node = data
     for k in path[:-1]:
         node = node[k]
@@ -111,11 +112,7 @@ FREE_PATHS = [p for p in paths(FREE) if p and p[0] in ("horizon", "objective", "
 @settings(max_examples=60, derandomize=True, deadline=None, suppress_health_check=list(HealthCheck))
 @given(path=st.sampled_from(FREE_PATHS), value=st.sampled_from(HOSTILE))
 def test_mutated_free_horizon_task_files(tmp_path_factory, capsys, path, value):
-    data = copy.deepcopy(FREE)
-    node = data
-    for k in path[:-1]:
-        node = node[k]
-    node[path[-1]] = value
+    data = mutate(path, value, FREE)
     argv = ["solve", "{task}", "-o", "{dir}/r.npz", "--quiet"]
     code, before, after = run_cli(capsys, tmp_path_factory.mktemp("fuzz"), yaml.safe_dump(data), argv, limit=60.0)
     if code in (0, 1):
@@ -140,11 +137,7 @@ AUTOMATIC_PATHS = [p for p in paths(AUTOMATIC) if p and p[0] != "objective"]
 @settings(max_examples=40, derandomize=True, deadline=None, suppress_health_check=list(HealthCheck))
 @given(path=st.sampled_from(AUTOMATIC_PATHS), value=st.sampled_from(HOSTILE))
 def test_mutated_automatic_task_files_through_solve(tmp_path_factory, capsys, path, value):
-    data = copy.deepcopy(AUTOMATIC)
-    node = data
-    for k in path[:-1]:
-        node = node[k]
-    node[path[-1]] = value
+    data = mutate(path, value, AUTOMATIC)
     code, before, after = run_cli(capsys, tmp_path_factory.mktemp("fuzz"), yaml.safe_dump(data),
                                   ["solve", "{task}", "-o", "{dir}/r.npz", "--quiet"], limit=60.0)
     if code in (0, 1):
