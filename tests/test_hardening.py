@@ -585,3 +585,17 @@ def test_refinement_never_outgrows_the_grid_limits(monkeypatch):
     result = uaplan.plan(problem)
     assert result.status is uaplan.Status.UNVERIFIED and result.refinements == 0
     assert result.problem.settings.steps == 30
+
+
+@pytest.mark.parametrize("solver", [{}, {"steps": 60}])  # automatic (multiple shooting first), pinned
+def test_an_objective_task_whose_first_motion_is_not_finite_reports_it(tmp_path, capsys, solver):
+    # found by the fuzz suite: the summary read lambda0's cost from an empty history
+    data = yaml.safe_load(open(os.path.join(EXAMPLES, "rr_min_effort.yaml")))
+    data["robot"]["urdf"] = os.path.join(EXAMPLES, data["robot"]["urdf"])
+    data["start"]["elbow"][1] = 1e308
+    data["solver"] = solver
+    task = tmp_path / "task.yaml"
+    task.write_text(yaml.safe_dump(data))
+    assert main(["solve", str(task), "-o", str(tmp_path / "r.npz")]) == 1
+    out = capsys.readouterr().out
+    assert "diverged" in out and "re-simulation: the motion is not finite" in out

@@ -242,8 +242,9 @@ class PlanResult:
             lines.append(f"planned horizon: {self.horizon:.6g} s ({origin.free_horizon.describe()}, from "
                          f"{origin.initial_horizon:g} s)")
         if self.problem is not None and self.problem.objective is not None:
+            start = f" (lambda0's motion: {self.costs[0]:.6g})" if self.costs.size else ""  # (none: not finite)
             lines.append(f"objective {self.problem.objective.describe()}: {self.cost:.6g}, optimality "
-                         f"{self.optimality:.2e} (lambda0's motion: {self.costs[0]:.6g})")
+                         f"{self.optimality:.2e}{start}")
         if not v.success:
             lines.append(f"re-simulation: {v.message}")
         for b in v.bounds:
