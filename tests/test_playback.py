@@ -8,6 +8,7 @@ import os
 import shutil
 import subprocess
 import tempfile
+import time
 
 import numpy as np
 import pytest
@@ -26,7 +27,8 @@ def screenshot(url: str, png: str) -> np.ndarray:
         if os.environ.get("UAPLAN_REQUIRE_BROWSER"):
             pytest.fail("chromium is required (UAPLAN_REQUIRE_BROWSER is set) but not installed")
         pytest.skip("chromium not installed")
-    with tempfile.TemporaryDirectory() as profile:
+    profile = tempfile.mkdtemp(prefix="chromium-profile-")
+    try:
         subprocess.run(
             [CHROMIUM, "--headless", "--no-sandbox", "--disable-gpu", "--disable-quic", "--no-first-run",
              "--disable-background-networking", "--disable-component-update", "--disable-sync",
@@ -34,6 +36,18 @@ def screenshot(url: str, png: str) -> np.ndarray:
              "--window-size=800,600", "--virtual-time-budget=4000", f"--screenshot={png}", url],
             check=True, capture_output=True, timeout=120,
         )
+    finally:
+        # chromium's helper processes can still write the profile after the browser has exited
+        # (a CI run failed on "Directory not empty: 'Default'"): remove it once they are done
+        for _ in range(50):
+            try:
+                shutil.rmtree(profile)
+                break
+            except FileNotFoundError:
+                break
+            except OSError:
+                time.sleep(0.1)
+        shutil.rmtree(profile, ignore_errors=True)
     with Image.open(png) as image:
         return np.asarray(image.convert("RGB")).astype(int)
 
