@@ -70,10 +70,13 @@ def describe(settings) -> str:
 
 
 class GridCheck:
-    """The automatic grid's check (the module's notes), after every iteration.
+    """The automatic grid's check (the module's notes), at lambda0 and after every step short of
+    a full Gauss-Newton one (the planner decides when; a step taken on a grid found too coarse
+    stays in the history, and the iteration goes on from the iterate before it).
 
     ``growth(shooting, z, evaluation)`` integrates the motion at z once more on a grid half as
-    fine (a forward pass: a sixth of an iteration's Jacobian pass) and estimates the grid's own
+    fine (a forward pass: about a fifth of the cost of an evaluation with the Jacobian, 0.69
+    against 3.2 ms on the PR swing-up's 4 x 10 rk8 steps) and estimates the grid's own
     error by Richardson extrapolation, |e_(N/2) - e_N| / (2^p - 1) on the state's rows (the
     defects and the goal's; the penalty's own quadrature is left to the dense re-simulation,
     which measures the bounds themselves).  It returns the factor by which the steps must grow
