@@ -46,26 +46,21 @@ def run(path: str, repeats: int) -> dict:
     }
 
 
-KEYS = ("integrator", "steps", "segments", "kernel")
-
-
 def without_keys(path: str) -> "uaplan.Task":
     """The task at ``path`` with its discretization keys removed."""
     import yaml
 
+    from uaplan.discretization import unpinned
+
     with open(path) as f:
-        data = yaml.safe_load(f)
-    solver = {k: v for k, v in (data.get("solver") or {}).items() if k not in KEYS}
-    data.pop("solver", None)
-    if solver:
-        data["solver"] = solver
+        data = unpinned(yaml.safe_load(f))
     return uaplan.task_from_mapping(data, base_dir=os.path.dirname(os.path.abspath(path)))
 
 
 def defaults(tasks: list[str], repeats: int) -> None:
     """Tuned settings against uaplan's own choice, interleaved repeat by repeat."""
     print(f"median of {repeats} interleaved runs, planning plus verification; 'defaults': the task without "
-          f"{', '.join(KEYS)}")
+          f"{', '.join(uaplan.discretization.KEYS)}")
     header = (f"{'task':28s} {'tuned':22s} {'iter':>5s} {'time [s]':>9s}   {'defaults (final grid)':32s} "
               f"{'iter':>5s} {'time [s]':>9s} {'ratio':>6s}")
     print(header)

@@ -66,20 +66,18 @@ CASES = [
 ]
 
 
-#: The keys that pin the discretization; the defaults row's tasks name none of them.
-DISCRETIZATION = ("integrator", "steps", "segments", "kernel")
-
-
 def defaults_task(case: Case, directory: str) -> str:
     """The case's task file without discretization keys (and without ``max_iterations: 1000``,
     the default): the paper's robot, horizon, start, goal, bound, harmonics, lambda0, gamma and
     tolerance, written into ``directory``; its path."""
     import yaml
 
+    from uaplan.discretization import unpinned
+
     with open(os.path.join(EXAMPLES, case.task)) as f:
-        data = yaml.safe_load(f)
+        data = unpinned(yaml.safe_load(f))
     data["robot"]["urdf"] = os.path.normpath(os.path.join(EXAMPLES, data["robot"]["urdf"]))
-    data["solver"] = {k: v for k, v in data["solver"].items() if k not in DISCRETIZATION + ("max_iterations",)}
+    data["solver"].pop("max_iterations", None)
     if case.bound_override is not None:
         data["bounds"][0].update(lower=case.bound_override[0], upper=case.bound_override[1])
     path = os.path.join(directory, f"{case.name}.yaml")

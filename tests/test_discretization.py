@@ -9,7 +9,7 @@ import yaml
 
 from conftest import EXAMPLES
 from uaplan import FourierBasis, Problem, SolverSettings, load_task, plan, task_from_mapping, verify
-from uaplan.discretization import AUTOMATIC, KEYS, PINNED, GridCheck, automatic_steps
+from uaplan.discretization import AUTOMATIC, KEYS, PINNED, GridCheck, automatic_steps, unpinned
 from uaplan.errors import ProblemError
 from uaplan.planner import ImbalancedJacobianPlanner
 from uaplan.result import RESULT_SAMPLES
@@ -22,12 +22,15 @@ TASKS = sorted(n for n in os.listdir(EXAMPLES) if n.endswith(".yaml"))
 def stripped(name: str) -> dict:
     """The example's task with its discretization keys removed."""
     with open(os.path.join(EXAMPLES, name)) as f:
-        data = yaml.safe_load(f)
-    solver = {k: v for k, v in (data.get("solver") or {}).items() if k not in KEYS}
-    data.pop("solver", None)
-    if solver:
-        data["solver"] = solver
-    return data
+        return unpinned(yaml.safe_load(f))
+
+
+def test_unpinned_removes_the_discretization_keys_and_nothing_else():
+    task = {"horizon": 1.0, "solver": {"steps": 40, "integrator": "rk8", "segments": 4, "kernel": "auto",
+                                       "gamma": 0.15}}
+    assert unpinned(task) == {"horizon": 1.0, "solver": {"gamma": 0.15}}
+    assert unpinned({"horizon": 1.0, "solver": {"steps": 40}}) == {"horizon": 1.0}
+    assert task["solver"]["steps"] == 40  # the input is left alone
 
 
 # ---- who chooses ------------------------------------------------------------------------------

@@ -29,7 +29,7 @@ defaults for the rest: ``steps: 1000`` is 1000 rk4 steps of single shooting, nev
 from __future__ import annotations
 
 import math
-from typing import TYPE_CHECKING
+from typing import TYPE_CHECKING, Any, Mapping
 
 import numpy as np
 
@@ -60,6 +60,16 @@ def automatic_steps(functions: int, segments: int) -> int:
     at least ``FUNCTION_STEPS`` per function, a multiple of the segments."""
     steps = max(int(AUTOMATIC["steps"]), FUNCTION_STEPS * functions)
     return segments * math.ceil(steps / segments)
+
+
+def unpinned(task: Mapping[str, Any]) -> dict[str, Any]:
+    """A copy of a task file's contents without its discretization keys (an empty ``solver``
+    section dropped): the same task with uaplan choosing its grid."""
+    data = dict(task)
+    solver = {key: value for key, value in (data.pop("solver", None) or {}).items() if key not in KEYS}
+    if solver:
+        data["solver"] = solver
+    return data
 
 
 def describe(settings) -> str:
