@@ -104,6 +104,7 @@ def test_multiple_shooting_plans_the_swing_up_in_a_few_iterations():
     lifted = plan(problem.with_settings(integrator="rk8", steps=40, segments=4))
     assert single.success and lifted.success, lifted.message
     assert lifted.iterations <= 12 < single.iterations  # 7 against 59
+    assert not lifted.handed_over and lifted.discretization == "rk8 x 40 steps, 4 segments"
     v = lifted.verification
     assert v.terminal_error < 1e-6 and v.bounds_held
     np.testing.assert_allclose(v.x[-1], problem.goal, atol=1e-6)
@@ -156,6 +157,8 @@ def _handover(problem, single):
     np.testing.assert_allclose(lifted.error_norms[handover:], single.error_norms, rtol=1e-9)
     np.testing.assert_allclose(lifted.lam, single.lam, atol=1e-12)
     assert lifted.iterations == handover - 1 + single.iterations
+    assert lifted.handed_over and not single.handed_over
+    assert lifted.discretization.endswith("4 segments, handed over to single shooting")
     return lifted, handover
 
 

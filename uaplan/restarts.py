@@ -40,12 +40,10 @@ def initial_guesses(problem: Problem, count: int, seed: int = 0) -> list[np.ndar
 def learned(settings, result: PlanResult):
     """The settings the next initial guess starts from after ``result`` failed: the same, except
     that an automatic discretization keeps what the attempt learned of the problem - the grid it
-    refined to (the motion needs it), and single shooting where multiple shooting handed over
-    (its history has a restart beyond lambda0's and the refinements')."""
+    refined to (the motion needs it), and single shooting where multiple shooting handed over."""
     if not settings.automatic or result.problem is None:
         return settings
-    restarts = int(np.count_nonzero(result.step_sizes == 0)) - 1 - result.refinements
-    segments = 1 if restarts > 0 else settings.segments
+    segments = 1 if result.handed_over else settings.segments
     steps = max(settings.steps, result.problem.settings.steps)
     return settings.replace(steps=steps, segments=segments, automatic=True)
 

@@ -181,12 +181,21 @@ class PlanResult:
         return self.elapsed if self.total_elapsed is None else float(self.total_elapsed)
 
     @property
+    def handed_over(self) -> bool:
+        """Whether multiple shooting gave up and single shooting started over from lambda0: the
+        history holds a restart (step 0) beyond lambda0's and the grid refinements' own."""
+        return int(np.count_nonzero(self.step_sizes == 0)) - 1 - self.refinements > 0
+
+    @property
     def discretization(self) -> str:
         """The grid the plan was finished on, in words, e.g. ``rk8 x 80 steps, 4 segments
-        (automatic)`` (:func:`uaplan.discretization.describe`)."""
+        (automatic)`` (:func:`uaplan.discretization.describe`), and whether multiple shooting
+        handed over to single shooting."""
         from .discretization import describe
 
-        return "" if self.problem is None else describe(self.problem.settings)
+        if self.problem is None:
+            return ""
+        return describe(self.problem.settings) + (", handed over to single shooting" if self.handed_over else "")
 
     @property
     def iterations(self) -> int:
