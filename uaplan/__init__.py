@@ -49,6 +49,10 @@ _HOMES = {
     "ImbalancedJacobianPlanner": "planner",
     "Iteration": "planner",
     "plan": "restarts",
+    "batch": "batches",
+    "Sweep": "sweep",
+    "load_sweep": "sweep",
+    "Table": "manifest",
     "Problem": "problem",
     "SolverSettings": "problem",
     "export_html": "playback",
@@ -111,6 +115,9 @@ if TYPE_CHECKING:  # what a type checker and an editor see
                          ResultFileError, TaskError, UaplanError)
     from .planner import ImbalancedJacobianPlanner, Iteration  # noqa: F401
     from .restarts import plan  # noqa: F401
+    from .batches import batch  # noqa: F401
+    from .sweep import Sweep, load_sweep  # noqa: F401
+    from .manifest import Table  # noqa: F401
     from .problem import Problem, SolverSettings  # noqa: F401
     from .playback import export_html, play  # noqa: F401
     from .goals import FrameGoal, Goal, StateGoal  # noqa: F401
@@ -166,6 +173,8 @@ __all__ = [
     "StateGoal",
     "StateSquared",
     "Status",
+    "Sweep",
+    "Table",
     "Task",
     "TaskError",
     "TorqueBound",
@@ -175,10 +184,12 @@ __all__ = [
     "UaplanError",
     "Verification",
     "__version__",
+    "batch",
     "export_html",
     "identify",
     "load_gains",
     "load_result",
+    "load_sweep",
     "load_task",
     "plan",
     "simulate_closed_loop",

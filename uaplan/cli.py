@@ -130,6 +130,27 @@ def get_argument_parser() -> argparse.ArgumentParser:
                         help="samples per second (default 100)")
     export.add_argument("--gains", metavar="GAINS", help="include the gains of this file (from uaplan track)")
     export.set_defaults(run=export_command)
+
+    batch = sub.add_parser("batch", help="plan every task of a sweep file (locally or on a Dask cluster)")
+    batch.add_argument("sweep", help="YAML sweep file: a base task and the keys to vary")
+    batch.add_argument("--output", "-o", required=True, metavar="DIR",
+                       help="directory of the results: task-NNNN.npz, manifest.csv, summary.png")
+    batch.add_argument("--workers", "-j", type=_count("workers", 1, limits.WORKERS), default=None, metavar="N",
+                       help=f"local worker processes (default: the number of cores, at most {limits.WORKERS})")
+    batch.add_argument("--scheduler", metavar="ADDRESS",
+                       help="run on a Dask cluster: its scheduler's address, e.g. tcp://127.0.0.1:8786 "
+                            "(pip install 'uaplan[dask]')")
+    batch.add_argument("--resume", action="store_true",
+                       help="complete the batch in DIR: plan only the tasks not done")
+    batch.add_argument("--restarts", type=_count("restarts", 1, limits.RESTARTS), default=1, metavar="K",
+                       help="initial guesses per task when it starts from its own lambda0 (default 1)")
+    batch.add_argument("--seed", type=_count("seed", 0, limits.SEED), default=0,
+                       help="seed of the random initial guesses (default 0)")
+    batch.add_argument("--parquet", action="store_true",
+                       help="also write manifest.parquet (pip install 'uaplan[parquet]')")
+    batch.add_argument("--no-plot", action="store_true", help="do not write summary.png")
+    batch.add_argument("--quiet", "-q", action="store_true", help="print only the closing summary")
+    batch.set_defaults(run=batch_command)
     return parser
 
 
@@ -532,6 +553,71 @@ def export_command(args: argparse.Namespace) -> int:
 
     print(f"{fmt.upper()} written to {write(task.problem, result, output, fmt, args.rate, gains)}")
     return EXIT_SUCCESS
+
+
+class BatchProgress:
+    """A batch's progress: a bar with the tasks done, the failures and the time left, rewritten in
+    place on a terminal; a line every twentieth of the sweep when piped."""
+
+    WIDTH = 30
+
+    def __init__(self, total: int, stream=None):
+        self.stream = stream or sys.stdout
+        self.live = hasattr(self.stream, "isatty") and self.stream.isatty()
+        self.total = total
+        self._start_done: int | None = None
+        self._last = -1
+
+    def __call__(self, table, elapsed: float) -> None:
+        done = table.done
+        if self._start_done is None:  # a resumed batch: the rate counts only this run's tasks
+            self._start_done = done - 1
+        failed = done - table.succeeded
+        planned = done - self._start_done
+        left = (self.total - done) * elapsed / max(planned, 1)
+        filled = int(self.WIDTH * done / max(self.total, 1))
+        line = (f"[{'#' * filled}{'.' * (self.WIDTH - filled)}] {done}/{self.total} tasks, {failed} failed, "
+                f"{elapsed:.0f} s, about {left:.0f} s left")
+        if self.live:
+            self.stream.write("\r\033[K" + line)
+        elif done == self.total or done * 20 // max(self.total, 1) != self._last:
+            self.stream.write(line + "\n")
+        self._last = done * 20 // max(self.total, 1)
+        self.stream.flush()
+
+    def close(self) -> None:
+        if self.live:
+            self.stream.write("\n")
+            self.stream.flush()
+
+
+def batch_command(args: argparse.Namespace) -> int:
+    from .batches import batch
+    from .sweep import load_sweep
+
+    sweep = load_sweep(args.sweep)
+    progress = None if args.quiet else BatchProgress(len(sweep))
+    if not args.quiet:
+        keys = ", ".join(f"{k} ({len(v)})" for k, v in zip(sweep.keys, sweep.values))
+        chains = sweep.chains()
+        start = (f"continuation along {sweep.continuation}: {len(chains)} chains"
+                 if sweep.continuation else "cold starts")
+        where = f"Dask scheduler {args.scheduler}" if args.scheduler else "local workers"
+        print(f"sweep {args.sweep}: {len(sweep)} tasks over {keys}, {sweep.combine}; {start}; {where}", flush=True)
+    try:
+        table = batch(sweep, args.output, workers=args.workers, scheduler=args.scheduler, resume=args.resume,
+                      restarts=args.restarts, seed=args.seed, parquet=args.parquet, plot=not args.no_plot,
+                      progress=progress)
+    finally:
+        if progress is not None:
+            progress.close()
+    failed = table.done - table.succeeded
+    print(f"tasks: {len(table)}, verified: {table.succeeded}, failed: {failed}, pending: {table.pending}")
+    print(f"manifest written to {os.path.join(args.output, 'manifest.csv')}")
+    if table.interrupted:
+        print(f"uaplan: {table.interrupted}: uaplan batch {args.sweep} --output {args.output} --resume",
+              file=sys.stderr)
+    return EXIT_SUCCESS if table.succeeded == len(table) else EXIT_FAILURE
 
 
 class Terminated(KeyboardInterrupt):

@@ -72,3 +72,12 @@ MASS_SCALE = (1e-3, 1e3)
 LOG_FILE_BYTES = 64 << 20
 #: Monte-Carlo trials of a closed-loop check (:mod:`uaplan.closed_loop`).
 TRIALS = 10_000
+
+#: Sweeps (:mod:`uaplan.sweep`, ``uaplan batch``): most tasks, varied keys, and values of one key
+#: (a list, a range's ``num``, random ``samples``); most local worker processes; the largest
+#: manifest read back by ``--resume`` [bytes].
+SWEEP_TASKS = 10_000
+SWEEP_KEYS = 16
+SWEEP_VALUES = 10_000
+WORKERS = 256
+MANIFEST_BYTES = 64 << 20

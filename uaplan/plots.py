@@ -258,3 +258,76 @@ def plot_trials(problem: Problem, gains, trials, out_dir: str, name: str = "trac
                                                            if identified else ""), fontsize=9)
     fig.tight_layout()
     return _save(fig, out_dir, name)
+
+
+def _axis(sweep, table, k: int):
+    """(positions, tick labels or None, axis label) of the swept key ``k`` for each task: its
+    value where it is a number, else the value's number in the key's list."""
+    key = sweep.keys[k]
+    column = table.column(key)
+    if column.dtype.kind == "f":
+        return column, None, key
+    from .sweep import shown
+
+    texts = [shown(v) for v in sweep.values[k]]
+    position = {t: i for i, t in enumerate(texts)}
+    return np.array([position.get(t, -1) for t in column], float), texts, key
+
+
+def plot_sweep(sweep, table, path: str) -> str:
+    """A batch over its swept values: with two or more keys on a grid, heat maps of the iterations
+    and of the terminal error over the first two (the mean over any others; a cell with a failed
+    task is crossed), else both against the first key (failed tasks in red)."""
+    plt = _pyplot()
+    done = np.array([s != "pending" for s in table.statuses])
+    success = table.column("success")
+    quantities = [("iterations", table.column("iterations").astype(float), False),
+                  ("terminal error", table.column("terminal_error"), True)]
+    cost = table.column("cost")
+    if np.any(np.isfinite(cost)):
+        quantities.append(("cost", cost, False))
+    fig, axes = plt.subplots(1, len(quantities), figsize=(4.6 * len(quantities), 3.8), squeeze=False)
+    title = f"{table.succeeded} of {len(table)} tasks verified" + (f", {int(np.sum(~done))} pending" if
+                                                                    not done.all() else "")
+    if len(sweep.keys) >= 2 and sweep.combine == "grid":
+        (xs, xticks, xlabel), (ys, yticks, ylabel) = _axis(sweep, table, 1), _axis(sweep, table, 0)
+        xu, yu = np.unique(xs), np.unique(ys)
+        for ax, (name, values, log) in zip(axes[0], quantities):
+            grid = np.full((len(yu), len(xu)), np.nan)
+            failed = np.zeros_like(grid, dtype=bool)
+            for i, y in enumerate(yu):
+                for j, x in enumerate(xu):
+                    cell = (xs == x) & (ys == y) & done
+                    good = cell & success & np.isfinite(values)
+                    if np.any(good):
+                        grid[i, j] = np.mean(np.log10(values[good]) if log else values[good])
+                    failed[i, j] = bool(np.any(cell & ~success))
+            image = ax.pcolormesh(np.arange(len(xu) + 1) - 0.5, np.arange(len(yu) + 1) - 0.5, grid,
+                                  cmap="viridis", shading="flat")
+            fig.colorbar(image, ax=ax, label=f"log10 {name}" if log else name)
+            fi, fj = np.nonzero(failed)
+            ax.plot(fj, fi, "x", color="red", markersize=6, label="failed")
+            ax.set_xticks(range(len(xu)), [xticks[int(v)] if xticks else f"{v:.3g}" for v in xu], rotation=60,
+                          fontsize=7)
+            ax.set_yticks(range(len(yu)), [yticks[int(v)] if yticks else f"{v:.3g}" for v in yu], fontsize=7)
+            ax.set_xlabel(xlabel)
+            ax.set_ylabel(ylabel)
+            ax.set_title(name)
+    else:
+        xs, xticks, xlabel = _axis(sweep, table, 0)
+        for ax, (name, values, log) in zip(axes[0], quantities):
+            ok, bad = done & success, done & ~success
+            ax.plot(xs[ok], values[ok], "o", color="C0", markersize=4, label="verified")
+            ax.plot(xs[bad], np.where(np.isfinite(values[bad]), values[bad], np.nanmax(values, initial=1.0)), "x",
+                    color="red", label="failed")
+            if log:
+                ax.set_yscale("log")
+            if xticks:
+                ax.set_xticks(range(len(xticks)), xticks, rotation=60, fontsize=7)
+            ax.set_xlabel(xlabel)
+            ax.set_title(name)
+            ax.grid(True, alpha=0.3)
+        axes[0][0].legend(fontsize=8)
+    fig.suptitle(title, fontsize=10)
+    fig.tight_layout()
+    return _save(fig, os.path.dirname(os.path.abspath(path)), os.path.basename(path))

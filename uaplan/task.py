@@ -280,8 +280,12 @@ def load_task(path: str | os.PathLike) -> Task:
         raise TaskError(FILE, path, "is nested too deeply").in_file(path) from None
 
 
-def task_from_mapping(data: Any, base_dir: str = ".", path: str | None = None) -> Task:
-    """Validate a task given as a mapping (the parsed YAML) and build its problem."""
+def task_from_mapping(data: Any, base_dir: str = ".", path: str | None = None,
+                      robots: "RobotCache | None" = None) -> Task:
+    """Validate a task given as a mapping (the parsed YAML) and build its problem.
+
+    ``robots``: a :class:`RobotCache` to take the robot from when the same one was built before
+    (a sweep's tasks share their robots: the model and its compiled kernel are built once)."""
     data = _mapping(data, "", TOP_KEYS)
 
     robot_spec = _mapping(_required(data, "robot", "robot"), "robot", ROBOT_KEYS)
@@ -304,7 +308,10 @@ def task_from_mapping(data: Any, base_dir: str = ".", path: str | None = None) -
             raise TaskError("robot.gravity", g, "must be a list of three numbers [m/s^2]")
         gravity = [parse_number(v, f"robot.gravity[{i}]") for i, v in enumerate(g)]
 
-    robot = _load_robot(urdf, passive, friction, gravity, mass_scale)
+    if robots is None:
+        robot = _load_robot(urdf, passive, friction, gravity, mass_scale)
+    else:
+        robot = robots.get(urdf, passive, friction, gravity, mass_scale)
 
     horizon, free_horizon = _horizon(_required(data, "horizon", "horizon"))
 
@@ -383,6 +390,35 @@ def _joint_numbers(robot_spec: Mapping, key: str, what: str) -> dict[str, float]
             raise TaskError(f"robot.{key}", name, f"must map joint names to {what}")
         numbers[name] = parse_number(value, f"robot.{key}.{name}")
     return numbers
+
+
+class RobotCache:
+    """The robots of recent tasks, by what builds them (URDF, passive joints, friction, gravity,
+    mass scales), at most ``size`` of them (the least recently used is dropped)."""
+
+    def __init__(self, size: int = 32):
+        from collections import OrderedDict
+
+        self.size = size
+        self._robots: "OrderedDict[tuple, Robot]" = OrderedDict()
+
+    def get(self, urdf, passive, friction, gravity, mass_scale=None) -> Robot:
+        def frozen(numbers):
+            return None if numbers is None else tuple(sorted(numbers.items()))
+
+        key = (urdf, tuple(passive), frozen(friction), None if gravity is None else tuple(gravity),
+               frozen(mass_scale))
+        if key in self._robots:
+            self._robots.move_to_end(key)
+            return self._robots[key]
+        robot = _load_robot(urdf, passive, friction, gravity, mass_scale)
+        self._robots[key] = robot
+        if len(self._robots) > self.size:
+            self._robots.popitem(last=False)
+        return robot
+
+    def __len__(self) -> int:
+        return len(self._robots)
 
 
 def _load_robot(urdf, passive, friction, gravity, mass_scale=None) -> Robot:

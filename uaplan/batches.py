@@ -1,0 +1,436 @@
+"""Many plans at once: a sweep's tasks planned by local worker processes or any executor.
+
+:func:`batch` validates every task of a sweep (:mod:`uaplan.sweep`) before any work, then plans
+them on an executor - local processes by default, a Dask cluster with ``scheduler=``, or any
+``concurrent.futures``-style executor - and writes, into one directory:
+
+- ``task-NNNN.npz``: each task's result, an ordinary uaplan result file;
+- ``manifest.csv`` (and ``manifest.parquet`` with ``parquet=True``): one row per task
+  (:mod:`uaplan.manifest`), rewritten atomically each time a task finishes;
+- ``sweep.json``: what the directory was written for (``resume`` continues only that sweep);
+- ``summary.png``: iterations and terminal errors over the swept values.
+
+**Continuation.** A task whose chain predecessor (:meth:`~uaplan.sweep.Sweep.chains`) produced a
+verified plan starts from that plan's lambda (and horizon, when it is free); if that start fails,
+it is planned again from its own lambda0 with ``restarts``.  The main process submits the next
+task of a chain when its predecessor finishes, so the start of every task is decided by the
+chains, never by the workers' timing: the statuses and lambdas are the same for any number of
+workers, on any executor, and after ``resume``.
+
+**Interruptions.** Nothing finished is lost: a result file and its manifest row are written as
+the task finishes.  Ctrl-C stops the workers; a worker that dies (killed, out of memory) ends the
+batch with the rest pending (:attr:`~uaplan.manifest.Table.interrupted` says so); ``resume=True``
+(``uaplan batch ... --resume``) plans only the tasks not done, after checking that each done
+task's result file is whole and is of its task.
+"""
+
+from __future__ import annotations
+
+import copy
+import io
+import json
+import os
+import signal
+import threading
+import time
+from contextlib import contextmanager
+from typing import Any, Callable, Mapping
+
+from . import limits
+from .errors import OutputError, ProblemError, ResultFileError, TaskError, UaplanError, shorten, shorten_text
+from .manifest import CSV_NAME, ERROR, OUTCOME, PARQUET_NAME, PENDING, Table, parquet_available, read_csv, write_csv
+from .outputs import check_output_directory, write_atomically, write_text_atomically
+from .sweep import Sweep, load_sweep, shown, validate
+
+STATE_NAME, SUMMARY_NAME = "sweep.json", "summary.png"
+STATE_FORMAT = 1
+#: Environment variables that pin the BLAS libraries of local workers to one thread each (the
+#: plans' matrices are small: threads would only compete with the other workers for the cores).
+SINGLE_THREADED = ("OMP_NUM_THREADS", "OPENBLAS_NUM_THREADS", "MKL_NUM_THREADS", "VECLIB_MAXIMUM_THREADS",
+                   "NUMEXPR_NUM_THREADS")
+
+
+def result_name(index: int, count: int) -> str:
+    """The result file of task ``index`` of ``count``: ``task-0007.npz`` (at least 4 digits)."""
+    return f"task-{index:0{max(4, len(str(count - 1)))}d}.npz"
+
+
+# ---------------------------------------------------------------------------------------------
+# In the worker
+
+_LOCAL = threading.local()
+
+
+def _robots():
+    """This thread's robots (a Dask worker may run several threads): a model and its compiled
+    kernel are built once per worker and robot."""
+    from .task import RobotCache
+
+    if not hasattr(_LOCAL, "robots"):
+        _LOCAL.robots = RobotCache()
+    return _LOCAL.robots
+
+
+def _worker_start() -> None:
+    """A local worker leaves Ctrl-C to the main process, which stops it."""
+    signal.signal(signal.SIGINT, signal.SIG_IGN)
+
+
+def _warm_data(data: dict, warm: Mapping) -> dict:
+    """The task mapping started from a predecessor's plan: its lambda as ``control.initial``, its
+    horizon as a free horizon's ``initial``."""
+    data = copy.deepcopy(data)
+    data["control"] = {**data["control"], "initial": list(warm["lam"])}
+    if isinstance(data.get("horizon"), dict) and warm.get("horizon") is not None:
+        data["horizon"] = {**data["horizon"], "initial": warm["horizon"]}
+    return data
+
+
+def run_task(job: Mapping[str, Any]) -> dict:
+    """Plan one task of a sweep (runs in a worker; every argument and the answer are plain data).
+
+    ``job``: ``index``, ``data`` (the task mapping), ``base_dir``, ``task_path``, ``warm``
+    (None, or the predecessor's ``lam`` and ``horizon``), ``restarts``, ``seed``.  Returns the
+    ``index``, the manifest ``row`` (its outcome columns), the result file's bytes ``npz`` (None
+    when the task could not be planned) and the plan's ``lam`` and ``horizon`` for the next task
+    of the chain.  Failure is returned as data: a task that raises is a row with status
+    ``error`` and the message."""
+    from .errors import ModelError
+    from .restarts import plan
+    from .task import task_from_mapping
+
+    started = time.perf_counter()
+    row = {"start": "cold", "status": ERROR, "success": "False", "iterations": "0", "time": "",
+           "terminal_error": "", "margin": "", "cost": "", "result": "", "message": ""}
+    answer: dict[str, Any] = {"index": job["index"], "row": row, "npz": None, "lam": None, "horizon": None}
+    try:
+        robots = _robots()
+        task = task_from_mapping(job["data"], job["base_dir"], job["task_path"], robots=robots)
+        result, iterations = None, 0
+        if job.get("warm") is not None:
+            try:
+                warm = task_from_mapping(_warm_data(job["data"], job["warm"]), job["base_dir"], job["task_path"],
+                                         robots=robots)
+                result = plan(warm.problem, restarts=1, seed=job["seed"])
+                iterations += result.all_iterations
+            except (TaskError, ModelError, ProblemError):  # e.g. a singular Gram matrix there
+                result = None
+            row["start"] = "warm" if result is not None and result.success else "warm, then cold"
+        if result is None or not result.success:
+            result = plan(task.problem, restarts=job["restarts"], seed=job["seed"])
+            iterations += result.all_iterations
+        v = result.verification
+        margins = [b.margin for b in v.bounds]
+        row.update(status=result.status.value, success=str(result.success), iterations=str(iterations),
+                   terminal_error=repr(float(v.terminal_error)),
+                   margin=repr(float(min(margins))) if margins else "",
+                   cost=repr(float(result.cost)) if task.problem.objective is not None else "",
+                   message="" if result.success else shorten_text(result.message, 200))
+        buffer = io.BytesIO()
+        result.save(buffer)
+        answer.update(npz=buffer.getvalue(), lam=[float(v) for v in result.lam], horizon=float(result.horizon))
+    except (UaplanError, ValueError) as e:
+        row["message"] = shorten_text(str(e), 300)
+    except MemoryError:
+        row["message"] = "out of memory"
+    except Exception as e:  # a bug of ours: the batch goes on, the row says what happened
+        row["message"] = f"internal error: {type(e).__name__}: {shorten_text(str(e), 200)} (please report it)"
+    row["time"] = f"{time.perf_counter() - started:.4f}"
+    return answer
+
+
+# ---------------------------------------------------------------------------------------------
+# In the main process
+
+
+@contextmanager
+def _single_threaded_blas():
+    """BLAS pinned to one thread in the processes started inside (they inherit the environment)."""
+    saved = {name: os.environ.get(name) for name in SINGLE_THREADED}
+    for name in SINGLE_THREADED:
+        os.environ.setdefault(name, "1")
+    try:
+        yield
+    finally:
+        for name, value in saved.items():
+            if value is None:
+                os.environ.pop(name, None)
+            else:
+                os.environ[name] = value
+
+
+def default_workers() -> int:
+    """The cores this process may run on."""
+    try:
+        return max(1, len(os.sched_getaffinity(0)))
+    except AttributeError:  # pragma: no cover - not Linux
+        return max(1, os.cpu_count() or 1)
+
+
+def _stop_local(pool) -> None:
+    """Stop a local process pool now: its queued tasks cancelled, its running workers terminated."""
+    pool.shutdown(wait=False, cancel_futures=True)
+    for process in list(getattr(pool, "_processes", {}).values()):  # (no public way before Python 3.14)
+        try:
+            process.terminate()
+        except Exception:  # pragma: no cover - already gone
+            pass
+
+
+def _state(sweep: Sweep, restarts: int, seed: int) -> dict:
+    return {"format": STATE_FORMAT, "fingerprint": sweep.fingerprint(), "tasks": len(sweep),
+            "keys": list(sweep.keys), "continuation": sweep.continuation, "restarts": restarts, "seed": seed}
+
+
+def _read_state(path: str, option: str, shown_dir: str) -> dict:
+    try:
+        if os.path.getsize(path) > 1 << 20:
+            raise ValueError("too large")
+        with open(path, encoding="utf-8") as f:
+            state = json.load(f)
+        if not isinstance(state, dict):
+            raise ValueError("not a mapping")
+        return state
+    except (OSError, ValueError, UnicodeDecodeError) as e:
+        raise OutputError(option, shown_dir, f"holds an unreadable {STATE_NAME} ({shorten(str(e))}); "
+                                             "choose another directory") from None
+
+
+def _checked_done(directory: str, rows: list[dict[str, str]], prints: list[str]) -> dict[int, dict]:
+    """The done tasks of a manifest being resumed whose result file is whole and of its task, with
+    their lambda and horizon; every other row is set back to pending."""
+    from .result import load_result
+
+    done: dict[int, dict] = {}
+    for index, row in enumerate(rows):
+        if row["status"] == PENDING:
+            continue
+        if row["status"] == ERROR:
+            done[index] = {"lam": None, "horizon": None}
+            continue
+        try:
+            saved = load_result(os.path.join(directory, row["result"]))
+            if saved.task_hash != prints[index] or str(saved.success) != row["success"]:
+                raise ResultFileError(row["result"], "is not this task's result")
+            done[index] = {"lam": [float(v) for v in saved.lam], "horizon": float(saved.t[-1])}
+        except (ResultFileError, OSError, ValueError):
+            rows[index] = _pending_row(row)
+    return done
+
+
+def _pending_row(row: Mapping[str, str]) -> dict[str, str]:
+    return {**row, **{name: "" for name in OUTCOME}, "status": PENDING, "success": "False"}
+
+
+def batch(
+    sweep: "Sweep | str | os.PathLike[str]",
+    output: "str | os.PathLike[str]",
+    workers: int | None = None,
+    executor=None,
+    scheduler: str | None = None,
+    resume: bool = False,
+    restarts: int = 1,
+    seed: int = 0,
+    parquet: bool = False,
+    plot: bool = True,
+    progress: Callable[[Table, float], object] | None = None,
+) -> Table:
+    """Plan every task of a sweep; the manifest as a :class:`~uaplan.manifest.Table`.
+
+    Args:
+        sweep: A :class:`~uaplan.sweep.Sweep` or the path of a sweep file.
+        output: The directory of the results (created; an existing batch there is refused
+            unless ``resume``).
+        workers: Local worker processes (default: the cores this process may use); ignored with
+            an ``executor`` or a ``scheduler``.
+        executor: Any ``concurrent.futures``-style executor (``submit`` returning futures), e.g.
+            ``dask.distributed.Client(...).get_executor()``; it must be able to import uaplan.
+        scheduler: The address of a Dask scheduler (``tcp://HOST:PORT``): the batch runs on its
+            workers (the ``uaplan[dask]`` extra).
+        resume: Complete the batch in ``output``: only tasks not done are planned.
+        restarts: Initial guesses per task when it starts cold (see :func:`uaplan.plan`).
+        seed: Seed of those guesses.
+        parquet: Also write ``manifest.parquet`` (the ``uaplan[parquet]`` extra, pyarrow).
+        plot: Write ``summary.png`` at the end.
+        progress: Called with the manifest and the elapsed seconds after every task.
+
+    Returns:
+        The manifest; tasks not planned (the batch was interrupted) have status ``pending`` and
+        :attr:`~uaplan.manifest.Table.interrupted` says why.
+
+    Raises:
+        TaskError: The sweep or one of its tasks is invalid (nothing is written).
+        OutputError: ``output`` cannot hold the batch (nothing is written).
+        ProblemError: An argument is out of its range.
+    """
+    from . import validation
+
+    if isinstance(sweep, (str, os.PathLike)):
+        sweep = load_sweep(sweep)
+    if not isinstance(sweep, Sweep):
+        raise ProblemError.of("sweep", sweep, "must be a uaplan.Sweep or the path of a sweep file")
+    validation.integer("restarts", restarts, 1, limits.RESTARTS)
+    validation.integer("seed", seed, 0, limits.SEED)
+    if workers is not None:
+        validation.integer("workers", workers, 1, limits.WORKERS)
+    if executor is not None and not callable(getattr(executor, "submit", None)):
+        raise ProblemError.of("executor", executor, "must have a submit method (a concurrent.futures executor)")
+    if scheduler is not None and (not isinstance(scheduler, str) or not scheduler.strip() or len(scheduler) > 500):
+        raise ProblemError.of("scheduler", scheduler, "must be a Dask scheduler address such as tcp://127.0.0.1:8786")
+    if executor is not None and scheduler is not None:
+        raise ProblemError.of("scheduler", scheduler, "cannot be given with an executor")
+    if scheduler is not None:
+        _distributed()
+    if parquet and not parquet_available():
+        raise ProblemError.of("parquet", parquet, "needs pyarrow: pip install 'uaplan[parquet]'")
+
+    prints = validate(sweep)  # every task, before anything is written
+    count = len(sweep)
+    names = [result_name(i, count) for i in range(count)]
+    inputs = [p for p in (sweep.path, sweep.task_path) if p]
+    files = [CSV_NAME, STATE_NAME, SUMMARY_NAME, *([PARQUET_NAME] if parquet else []), *names]
+    directory = check_output_directory("--output", output, files, inputs)
+    state = _state(sweep, restarts, seed)
+    keys = [f"{k}" for k in sweep.keys]
+    values_rows = [{"task": str(t), **{k: shown(v) for k, v in zip(keys, combination)}}
+                   for t, combination in enumerate(sweep.combinations())]
+    manifest_path, state_path = os.path.join(directory, CSV_NAME), os.path.join(directory, STATE_NAME)
+    existing = os.path.exists(manifest_path) or os.path.exists(state_path)
+    done: dict[int, dict] = {}
+    if existing and not resume:
+        raise OutputError("--output", os.fspath(output), "holds a batch already; add --resume to complete it, "
+                                                           "or choose another directory")
+    if existing:
+        previous = _read_state(state_path, "--output", os.fspath(output))
+        if previous != state:
+            raise OutputError("--output", os.fspath(output), "holds a batch of another sweep (or other restarts or "
+                                                               "seed); --resume continues only the same one")
+        try:
+            rows = read_csv(manifest_path, keys, count)
+        except TaskError as e:
+            raise OutputError("--output", os.fspath(output), f"cannot be resumed: {e.reason}") from None
+        done = _checked_done(directory, rows, prints)
+    else:
+        rows = [_pending_row({**r}) for r in values_rows]
+        for r in rows:
+            r["success"] = "False"
+        os.makedirs(directory, exist_ok=True)
+        write_text_atomically(state_path, json.dumps(state, indent=1) + "\n")
+    table = Table(keys, rows)
+    write_csv(manifest_path, table)
+
+    jobs = sweep.tasks()
+    chains = sweep.chains()
+    cursor = {c: 0 for c in range(len(chains))}  # the position of each chain's next task
+
+    def next_job(c: int):
+        """The next task of chain ``c`` not done, with its start, or None."""
+        chain = chains[c]
+        while cursor[c] < len(chain) and chain[cursor[c]] in done:
+            cursor[c] += 1
+        if cursor[c] == len(chain):
+            return None
+        index = chain[cursor[c]]
+        warm = None
+        if cursor[c] > 0:
+            before = done.get(chain[cursor[c] - 1])
+            if before is not None and before["lam"] is not None and rows[chain[cursor[c] - 1]]["success"] == "True":
+                warm = before
+        return {"index": index, "data": jobs[index].data, "base_dir": sweep.base_dir,
+                "task_path": sweep.task_path, "warm": warm, "restarts": restarts, "seed": seed}
+
+    started = time.perf_counter()
+    pool, client = None, None
+    if executor is None and scheduler is not None:
+        client = _distributed().Client(scheduler, timeout="20s")
+        executor = client.get_executor()
+    todo = [c for c in range(len(chains)) if next_job(c) is not None]
+    try:
+        with _single_threaded_blas():
+            if executor is None and todo:
+                import multiprocessing
+                from concurrent.futures import ProcessPoolExecutor
+
+                count_workers = min(workers or default_workers(), len(todo))
+                pool = ProcessPoolExecutor(count_workers, mp_context=multiprocessing.get_context("spawn"),
+                                           initializer=_worker_start)
+                executor = pool
+            table.interrupted = _run(executor, todo, next_job, cursor, done, rows, table, directory, names,
+                                     manifest_path, parquet, progress, started)
+    except BaseException:
+        if pool is not None:
+            _stop_local(pool)
+            pool = None
+        raise
+    finally:
+        if pool is not None:
+            pool.shutdown(wait=True)
+        if client is not None:
+            client.close()
+    if parquet:
+        from .manifest import write_parquet
+
+        write_parquet(os.path.join(directory, PARQUET_NAME), table)
+    if plot and table.done:
+        from .plots import plot_sweep
+
+        plot_sweep(sweep, table, os.path.join(directory, SUMMARY_NAME))
+    return table
+
+
+def _run(executor, todo, next_job, cursor, done, rows, table, directory, names, manifest_path, parquet,
+         progress, started) -> str | None:
+    """Submit each chain's next task, write each answer as it comes; why it stopped early, or None."""
+    from concurrent.futures import FIRST_COMPLETED, wait
+
+    inflight: dict[Any, int] = {}
+    interrupted = None
+
+    def submit(c: int) -> None:
+        job = next_job(c)
+        if job is not None:
+            inflight[executor.submit(run_task, job)] = c
+
+    for c in todo:
+        submit(c)
+    try:
+        while inflight:
+            finished, _ = wait(list(inflight), return_when=FIRST_COMPLETED)
+            for future in finished:
+                c = inflight.pop(future)
+                try:
+                    answer = future.result()
+                except Exception as e:  # the executor's failure, not the task's: a worker died
+                    if interrupted is None:
+                        interrupted = (f"a worker failed ({type(e).__name__}: {shorten_text(str(e), 200) or 'killed'});"
+                                       " the tasks not done are pending: resume the batch to plan them")
+                    continue
+                index = answer["index"]
+                row = {**rows[index], **answer["row"]}
+                if answer["npz"] is not None:
+                    row["result"] = names[index]
+                    data = answer["npz"]
+                    write_atomically(os.path.join(directory, names[index]), lambda f: f.write(data))
+                rows[index] = row
+                table.rows = rows
+                done[index] = {"lam": answer["lam"], "horizon": answer["horizon"]}
+                cursor[c] += 1
+                write_csv(manifest_path, table)
+                if progress is not None:
+                    progress(table, time.perf_counter() - started)
+                if interrupted is None:
+                    submit(c)
+    finally:
+        for future in inflight:
+            future.cancel()
+    table.rows = rows
+    return interrupted
+
+
+def _distributed():
+    try:
+        import distributed
+    except ImportError:
+        raise ProblemError.of("scheduler", "dask", "needs Dask's distributed scheduler: pip install 'uaplan[dask]'") \
+            from None
+    return distributed
