@@ -169,12 +169,15 @@ def default_workers() -> int:
 
 def _stop_local(pool) -> None:
     """Stop a local process pool now: its queued tasks cancelled, its running workers terminated."""
+    processes = list((getattr(pool, "_processes", None) or {}).values())  # (no public way before Python 3.14)
     pool.shutdown(wait=False, cancel_futures=True)
-    for process in list(getattr(pool, "_processes", {}).values()):  # (no public way before Python 3.14)
+    for process in processes:
         try:
             process.terminate()
         except Exception:  # pragma: no cover - already gone
             pass
+    for process in processes:
+        process.join(timeout=10)
 
 
 def _state(sweep: Sweep, restarts: int, seed: int) -> dict:
