@@ -144,6 +144,26 @@ def test_mutated_automatic_task_files_through_solve(tmp_path_factory, capsys, pa
         assert after == sorted(before + ["r.npz"])
 
 
+#: A sweep over BASE (written beside it as base.yaml): every entry of the sweep file is fuzzed,
+#: through ``uaplan batch`` with one local worker.
+SWEEP = {"task": "base.yaml", "vary": {"horizon": [2.0, 2.1], "robot.friction.elbow": {"from": 0.1, "to": 0.2, "num": 2},
+                                       "start.elbow[0]": {"uniform": [0.7, 0.8], "samples": 1}},
+         "combine": "grid", "seed": 0, "continuation": "horizon"}
+SWEEP_PATHS = [p for p in paths(SWEEP) if p]
+
+
+@settings(max_examples=30, derandomize=True, deadline=None, suppress_health_check=list(HealthCheck))
+@given(path=st.sampled_from(SWEEP_PATHS), value=st.sampled_from(HOSTILE))
+def test_mutated_sweep_files_through_batch(tmp_path_factory, capsys, path, value):
+    directory = tmp_path_factory.mktemp("fuzz")
+    (directory / "base.yaml").write_text(yaml.safe_dump(BASE), encoding="utf-8")
+    data = mutate(path, value, SWEEP)
+    argv = ["batch", "{task}", "-o", "{dir}/out", "--workers", "1", "--quiet", "--no-plot"]
+    code, before, after = run_cli(capsys, directory, yaml.safe_dump(data), argv, limit=60.0)
+    if code in (0, 1):
+        assert "manifest.csv" in os.listdir(directory / "out")
+
+
 @settings(max_examples=30, derandomize=True, deadline=None, suppress_health_check=list(HealthCheck))
 @given(text=st.sampled_from([
     "robot: &r {urdf: x}\nhorizon: *r\n",

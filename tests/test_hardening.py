@@ -235,12 +235,21 @@ def test_negative_damping_and_mass_in_the_urdf_are_refused(tmp_path, capsys):
     for name, old, new, fragment in (
         ("damped.urdf", '<dynamics damping="0"', '<dynamics damping="-0.5"', 'damping="-0.5"'),
         ("heavy.urdf", '<mass value="0.1"/>', '<mass value="-0.1"/>', "has mass -0.1"),
+        ("stiff.urdf", '<dynamics damping="0"', '<dynamics damping="1e308"', "must be in [0, 1000]"),
     ):
         assert old in text
         urdf = tmp_path / name
         urdf.write_text(text.replace(old, new, 1))
         task = task_file(tmp_path, lambda d: (d["robot"].update(urdf=str(urdf)), d["robot"].pop("friction")))
         refused(capsys, ["check", task], "robot.urdf", fragment)
+
+
+def test_an_absurd_friction_is_refused_before_a_minute_of_stiff_re_simulation(tmp_path, capsys):
+    """Found by the sweep fuzzer: friction 1e308 planned, then spent the re-simulation's minute."""
+    task = task_file(tmp_path, lambda d: d["robot"].update(friction={"pendulum": 1e308}))
+    refused(capsys, ["solve", task], "robot.friction.pendulum", "[0, 1000]")
+    task = task_file(tmp_path, lambda d: d["robot"].update(friction={"pendulum": 1000.0}))
+    assert main(["check", task]) in (0, 1)
 
 
 def test_a_floating_joint_names_the_urdf_and_its_sizes(tmp_path, capsys):

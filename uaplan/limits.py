@@ -66,6 +66,10 @@ URDF_FILE_BYTES = 64 << 20
 #: Feedback gains (:mod:`uaplan.tracking`): the control rate [Hz] and the ticks a gains file holds.
 CONTROL_RATE = 100_000.0
 GAIN_SAMPLES = 200_000
+#: The largest viscous friction coefficient [N s/m or N m s/rad] (``robot.friction``, a URDF's
+#: ``<dynamics damping>``): a joint's friction is tens at most; at 1e308 a link's motion is so
+#: stiff that its dense re-simulation ran out of its minute (found by the sweep fuzzer).
+FRICTION = 1e3
 #: A link's mass and inertia factor (``robot.mass_scale``, :func:`uaplan.identify`).
 MASS_SCALE = (1e-3, 1e3)
 #: Largest run log read by ``uaplan identify`` [bytes].

@@ -227,7 +227,7 @@ class Robot:
                                  "inertia tensor that is not "
                                  f"positive semi-definite (eigenvalues {', '.join(f'{v:.3g}' for v in eig)})")
 
-        for name, value in _per_joint(source, names, "friction", friction, 0.0, np.inf).items():
+        for name, value in _per_joint(source, names, "friction", friction, 0.0, limits.FRICTION).items():
             self.model.damping[self.joint(name).idx_v] = value
         self.mass_scale = _per_joint(source, names, "mass_scale", mass_scale, *limits.MASS_SCALE)
         for name, factor in self.mass_scale.items():
@@ -236,10 +236,10 @@ class Robot:
             self.model.inertias[j] = pin.Inertia(inertia.mass * factor, inertia.lever, inertia.inertia * factor)
         for joint in self.joints:
             damping = float(self.model.damping[joint.idx_v])
-            if not (np.isfinite(damping) and damping >= 0):
+            if not (np.isfinite(damping) and 0 <= damping <= limits.FRICTION):
                 raise ModelError(f"{shown_path(source)}: joint {shorten(joint.name)} has "
-                                 f"<dynamics damping=\"{damping:g}\"> in the URDF; "
-                                 "viscous friction must be >= 0 (robot.friction overrides it)")
+                                 f"<dynamics damping=\"{damping:g}\"> in the URDF; viscous friction must be in "
+                                 f"[0, {limits.FRICTION:g}] (robot.friction overrides it)")
         if gravity is not None:
             try:
                 g = np.asarray(gravity, dtype=float)
