@@ -153,3 +153,9 @@ def test_built_in_code():
     with pytest.raises(TaskError, match="one of the varied keys"):
         s.replace(continuation="goal")
     assert isinstance(s, Sweep)
+
+
+@pytest.mark.parametrize("name", sorted(os.listdir(os.path.join(EXAMPLES, "sweeps"))))
+def test_shipped_sweeps_are_valid(name):
+    s = load_sweep(os.path.join(EXAMPLES, "sweeps", name))
+    assert len(validate(s)) == len(s) >= 10

@@ -29,6 +29,7 @@ from __future__ import annotations
 import copy
 import io
 import json
+import math
 import os
 import signal
 import threading
@@ -42,7 +43,9 @@ from .manifest import CSV_NAME, ERROR, OUTCOME, PARQUET_NAME, PENDING, Table, pa
 from .outputs import check_output_directory, write_atomically, write_text_atomically
 from .sweep import Sweep, load_sweep, shown, validate
 
-STATE_NAME, SUMMARY_NAME = "sweep.json", "summary.png"
+STATE_NAME, SUMMARY_NAME, JOURNAL_NAME = "sweep.json", "summary.png", "journal.jsonl"
+#: The manifest is rewritten at most this often [s] while a batch runs (the journal has each row).
+MANIFEST_INTERVAL = 2.0
 STATE_FORMAT = 1
 #: Environment variables that pin the BLAS libraries of local workers to one thread each (the
 #: plans' matrices are small: threads would only compete with the other workers for the cores).
@@ -291,81 +294,55 @@ def batch(
     count = len(sweep)
     names = [result_name(i, count) for i in range(count)]
     inputs = [p for p in (sweep.path, sweep.task_path) if p]
-    files = [CSV_NAME, STATE_NAME, SUMMARY_NAME, *([PARQUET_NAME] if parquet else []), *names]
+    files = [CSV_NAME, STATE_NAME, JOURNAL_NAME, SUMMARY_NAME, *([PARQUET_NAME] if parquet else []), *names]
     directory = check_output_directory("--output", output, files, inputs)
+    run = _Run(sweep, directory, names, restarts, seed)
     state = _state(sweep, restarts, seed)
-    keys = [f"{k}" for k in sweep.keys]
-    values_rows = [{"task": str(t), **{k: shown(v) for k, v in zip(keys, combination)}}
-                   for t, combination in enumerate(sweep.combinations())]
-    manifest_path, state_path = os.path.join(directory, CSV_NAME), os.path.join(directory, STATE_NAME)
-    existing = os.path.exists(manifest_path) or os.path.exists(state_path)
-    done: dict[int, dict] = {}
+    existing = any(os.path.exists(run.path(n)) for n in (CSV_NAME, STATE_NAME, JOURNAL_NAME))
     if existing and not resume:
         raise OutputError("--output", os.fspath(output), "holds a batch already; add --resume to complete it, "
                                                            "or choose another directory")
     if existing:
-        previous = _read_state(state_path, "--output", os.fspath(output))
-        if previous != state:
+        if _read_state(run.path(STATE_NAME), "--output", os.fspath(output)) != state:
             raise OutputError("--output", os.fspath(output), "holds a batch of another sweep (or other restarts or "
                                                                "seed); --resume continues only the same one")
         try:
-            rows = read_csv(manifest_path, keys, count)
+            rows = read_csv(run.path(CSV_NAME), run.keys, count)
         except TaskError as e:
             raise OutputError("--output", os.fspath(output), f"cannot be resumed: {e.reason}") from None
-        done = _checked_done(directory, rows, prints)
+        run.resume(rows, prints)
     else:
-        rows = [_pending_row({**r}) for r in values_rows]
-        for r in rows:
-            r["success"] = "False"
         os.makedirs(directory, exist_ok=True)
-        write_text_atomically(state_path, json.dumps(state, indent=1) + "\n")
-    table = Table(keys, rows)
-    write_csv(manifest_path, table)
+        write_text_atomically(run.path(STATE_NAME), json.dumps(state, indent=1) + "\n")
+    run.write_manifest()
 
-    jobs = sweep.tasks()
-    chains = sweep.chains()
-    cursor = {c: 0 for c in range(len(chains))}  # the position of each chain's next task
-
-    def next_job(c: int):
-        """The next task of chain ``c`` not done, with its start, or None."""
-        chain = chains[c]
-        while cursor[c] < len(chain) and chain[cursor[c]] in done:
-            cursor[c] += 1
-        if cursor[c] == len(chain):
-            return None
-        index = chain[cursor[c]]
-        warm = None
-        if cursor[c] > 0:
-            before = done.get(chain[cursor[c] - 1])
-            if before is not None and before["lam"] is not None and rows[chain[cursor[c] - 1]]["success"] == "True":
-                warm = before
-        return {"index": index, "data": jobs[index].data, "base_dir": sweep.base_dir,
-                "task_path": sweep.task_path, "warm": warm, "restarts": restarts, "seed": seed}
-
-    started = time.perf_counter()
-    pool, client = None, None
+    pool, client, limit = None, None, None
     if executor is None and scheduler is not None:
         client = _distributed().Client(scheduler, timeout="20s")
         executor = client.get_executor()
-    todo = [c for c in range(len(chains)) if next_job(c) is not None]
+        limit = 2 * max(1, sum(client.nthreads().values()))
+    elif executor is not None:
+        limit = getattr(executor, "_max_workers", None)  # a concurrent.futures pool's own size
+    todo = run.chains_left()
     try:
         with _single_threaded_blas():
             if executor is None and todo:
                 import multiprocessing
                 from concurrent.futures import ProcessPoolExecutor
 
-                count_workers = min(workers or default_workers(), len(todo))
-                pool = ProcessPoolExecutor(count_workers, mp_context=multiprocessing.get_context("spawn"),
+                limit = min(workers or default_workers(), len(todo))
+                pool = ProcessPoolExecutor(limit, mp_context=multiprocessing.get_context("spawn"),
                                            initializer=_worker_start)
                 executor = pool
-            table.interrupted = _run(executor, todo, next_job, cursor, done, rows, table, directory, names,
-                                     manifest_path, parquet, progress, started)
+            if todo:
+                run.execute(executor, limit, progress)
     except BaseException:
         if pool is not None:
             _stop_local(pool)
             pool = None
         raise
     finally:
+        run.close()
         if pool is not None:
             pool.shutdown(wait=True)
         if client is not None:
@@ -373,62 +350,169 @@ def batch(
     if parquet:
         from .manifest import write_parquet
 
-        write_parquet(os.path.join(directory, PARQUET_NAME), table)
-    if plot and table.done:
+        write_parquet(run.path(PARQUET_NAME), run.table)
+    if plot and run.table.done:
         from .plots import plot_sweep
 
-        plot_sweep(sweep, table, os.path.join(directory, SUMMARY_NAME))
-    return table
+        plot_sweep(sweep, run.table, run.path(SUMMARY_NAME))
+    return run.table
 
 
-def _run(executor, todo, next_job, cursor, done, rows, table, directory, names, manifest_path, parquet,
-         progress, started) -> str | None:
-    """Submit each chain's next task, write each answer as it comes; why it stopped early, or None."""
-    from concurrent.futures import FIRST_COMPLETED, wait
+class _Run:
+    """The main process's side of a batch: which task of each chain is next and how it starts,
+    and the record of what is done - each answer's result file, a line of the journal (appended
+    and flushed to disk as the task finishes), and the manifest (rewritten atomically from the
+    journal's rows at most every ``MANIFEST_INTERVAL`` seconds and at the end: a rewrite per task
+    would cost a sweep of N tasks N^2 rows)."""
 
-    inflight: dict[Any, int] = {}
-    interrupted = None
+    def __init__(self, sweep: Sweep, directory: str, names: list[str], restarts: int, seed: int):
+        self.sweep, self.directory, self.names = sweep, directory, names
+        self.restarts, self.seed = restarts, seed
+        self.keys = list(sweep.keys)
+        rows = [_pending_row({"task": str(t), **{k: shown(v) for k, v in zip(self.keys, combination)}})
+                for t, combination in enumerate(sweep.combinations())]
+        self.table = Table(self.keys, rows)
+        self.rows = self.table.rows
+        self.jobs = sweep.tasks()
+        self.chains = sweep.chains()
+        self.cursor = [0] * len(self.chains)  # the position of each chain's next task
+        self.done: dict[int, dict] = {}  # task -> the lambda and horizon its successor starts from
+        self._journal: "io.TextIOWrapper | None" = None
+        self._written = -math.inf
 
-    def submit(c: int) -> None:
-        job = next_job(c)
-        if job is not None:
-            inflight[executor.submit(run_task, job)] = c
+    def path(self, name: str) -> str:
+        return os.path.join(self.directory, name)
 
-    for c in todo:
-        submit(c)
+    def resume(self, rows: list[dict[str, str]], prints: list[str]) -> None:
+        """Take over the rows of the manifest and of the journal of an earlier run; keep the done
+        tasks whose result file is whole and of its task."""
+        for index, row in _journal_rows(self.path(JOURNAL_NAME), len(rows)):
+            rows[index] = {**rows[index], **row}
+        self.rows[:] = rows
+        self.done = _checked_done(self.directory, self.rows, prints)
+
+    def chains_left(self) -> list[int]:
+        return [c for c in range(len(self.chains)) if self.next_job(c) is not None]
+
+    def remaining(self, c: int) -> int:
+        return sum(i not in self.done for i in self.chains[c][self.cursor[c]:])
+
+    def next_job(self, c: int) -> dict | None:
+        """The next task of chain ``c`` not done, with its start, or None."""
+        chain, k = self.chains[c], self.cursor[c]
+        while k < len(chain) and chain[k] in self.done:
+            k += 1
+        self.cursor[c] = k
+        if k == len(chain):
+            return None
+        warm = None
+        if k > 0:
+            before = self.done.get(chain[k - 1])
+            if before is not None and before["lam"] is not None and self.rows[chain[k - 1]]["success"] == "True":
+                warm = before
+        return {"index": chain[k], "data": self.jobs[chain[k]].data, "base_dir": self.sweep.base_dir,
+                "task_path": self.sweep.task_path, "warm": warm, "restarts": self.restarts, "seed": self.seed}
+
+    def record(self, answer: dict) -> None:
+        """Write a finished task: its result file, its journal line, and now and then the manifest."""
+        index = answer["index"]
+        row = {**self.rows[index], **answer["row"]}
+        if answer["npz"] is not None:
+            row["result"] = self.names[index]
+            data = answer["npz"]
+            write_atomically(self.path(self.names[index]), lambda f: f.write(data))
+        journal = self._journal
+        if journal is None:
+            journal = self._journal = open(self.path(JOURNAL_NAME), "a", encoding="utf-8")
+        journal.write(json.dumps({"task": index, "row": {k: row[k] for k in OUTCOME}}) + "\n")
+        journal.flush()
+        os.fsync(journal.fileno())
+        self.rows[index] = row
+        self.done[index] = {"lam": answer["lam"], "horizon": answer["horizon"]}
+        if time.monotonic() - self._written >= MANIFEST_INTERVAL:
+            self.write_manifest()
+
+    def write_manifest(self) -> None:
+        write_csv(self.path(CSV_NAME), self.table)
+        self._written = time.monotonic()
+
+    def close(self) -> None:
+        """The manifest made whole; the journal it now holds removed."""
+        self.write_manifest()
+        if self._journal is not None:
+            self._journal.close()
+            self._journal = None
+        try:
+            os.unlink(self.path(JOURNAL_NAME))
+        except FileNotFoundError:
+            pass
+
+    def execute(self, executor, limit: int | None, progress) -> None:
+        """Plan every task left: at most ``limit`` in flight (None: every chain's next at once),
+        the next submitted from the chain with the most tasks left, so that the chains end
+        together; a failure of the executor (a worker died) stops new submissions and is
+        recorded in ``table.interrupted``."""
+        from concurrent.futures import FIRST_COMPLETED, wait
+
+        started = time.perf_counter()
+        ready = set(self.chains_left())
+        inflight: dict[Any, int] = {}
+
+        def fill() -> None:
+            while ready and (limit is None or len(inflight) < limit):
+                c = max(ready, key=lambda c: (self.remaining(c), -c))
+                ready.discard(c)
+                job = self.next_job(c)
+                if job is not None:
+                    inflight[executor.submit(run_task, job)] = c
+
+        fill()
+        try:
+            while inflight:
+                finished, _ = wait(list(inflight), return_when=FIRST_COMPLETED)
+                for future in finished:
+                    c = inflight.pop(future)
+                    try:
+                        answer = future.result()
+                    except Exception as e:  # the executor's failure, not the task's: a worker died
+                        if self.table.interrupted is None:
+                            self.table.interrupted = (
+                                f"a worker failed ({type(e).__name__}: {shorten_text(str(e), 200) or 'killed'}); "
+                                "the tasks not done are pending: resume the batch to plan them")
+                        continue
+                    self.record(answer)
+                    if progress is not None:
+                        progress(self.table, time.perf_counter() - started)
+                    if self.table.interrupted is None and self.next_job(c) is not None:
+                        ready.add(c)
+                if self.table.interrupted is None:
+                    fill()
+        finally:
+            for future in inflight:
+                future.cancel()
+
+
+def _journal_rows(path: str, count: int) -> list[tuple[int, dict[str, str]]]:
+    """The rows of a journal left by a run that stopped before its manifest was whole; a line
+    that is not a whole row (the last one, cut off by a kill) is skipped."""
     try:
-        while inflight:
-            finished, _ = wait(list(inflight), return_when=FIRST_COMPLETED)
-            for future in finished:
-                c = inflight.pop(future)
-                try:
-                    answer = future.result()
-                except Exception as e:  # the executor's failure, not the task's: a worker died
-                    if interrupted is None:
-                        interrupted = (f"a worker failed ({type(e).__name__}: {shorten_text(str(e), 200) or 'killed'});"
-                                       " the tasks not done are pending: resume the batch to plan them")
-                    continue
-                index = answer["index"]
-                row = {**rows[index], **answer["row"]}
-                if answer["npz"] is not None:
-                    row["result"] = names[index]
-                    data = answer["npz"]
-                    write_atomically(os.path.join(directory, names[index]), lambda f: f.write(data))
-                rows[index] = row
-                table.rows = rows
-                done[index] = {"lam": answer["lam"], "horizon": answer["horizon"]}
-                cursor[c] += 1
-                write_csv(manifest_path, table)
-                if progress is not None:
-                    progress(table, time.perf_counter() - started)
-                if interrupted is None:
-                    submit(c)
-    finally:
-        for future in inflight:
-            future.cancel()
-    table.rows = rows
-    return interrupted
-
+        if os.path.getsize(path) > limits.MANIFEST_BYTES:
+            return []
+        with open(path, encoding="utf-8", errors="replace") as f:
+            lines = f.readlines()
+    except OSError:
+        return []
+    rows = []
+    for line in lines:
+        try:
+            entry = json.loads(line)
+            index, row = entry["task"], entry["row"]
+            if (isinstance(index, int) and 0 <= index < count and isinstance(row, dict)
+                    and set(row) == set(OUTCOME) and all(isinstance(v, str) for v in row.values())):
+                rows.append((index, row))
+        except (ValueError, KeyError, TypeError):
+            continue
+    return rows
 
 def _distributed():
     try:
