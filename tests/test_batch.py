@@ -208,6 +208,49 @@ def test_a_killed_worker_then_resume_plans_every_task_exactly_once(tmp_path):
     assert not [n for n in os.listdir(out) if n.startswith(".")]
 
 
+def test_a_killed_batch_loses_no_finished_task(tmp_path):
+    """The main process killed outright (a lost machine): the manifest may lag its last rewrite,
+    but the journal holds every finished task's row, and its workers do not outlive it."""
+    out = str(tmp_path / "lost")
+    process = subprocess.Popen([sys.executable, "-m", "uaplan.cli", "batch", SWEEP, "-o", out, "--workers", "2",
+                                "-q", "--no-plot"], stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    deadline = time.monotonic() + 120
+    journal = os.path.join(out, "journal.jsonl")
+    while time.monotonic() < deadline and process.poll() is None:
+        if os.path.exists(journal) and len(open(journal).read().splitlines()) >= 3:
+            break
+        time.sleep(0.01)
+    workers = _workers_of(process.pid)
+    process.kill()
+    process.communicate(timeout=60)
+    lines = [json.loads(line) for line in open(journal).read().splitlines() if line.endswith("}")]
+    journaled = {entry["task"] for entry in lines}
+    assert len(journaled) >= 3
+    stamps = {i: os.stat(os.path.join(out, load_sweep_names()[i])).st_mtime_ns for i in journaled}
+    deadline = time.monotonic() + 30
+    while any(_alive(p) for p in workers) and time.monotonic() < deadline:
+        time.sleep(0.1)
+    assert not any(_alive(p) for p in workers), "a worker outlived its batch"
+    assert main(["batch", SWEEP, "-o", out, "--resume", "-q", "--no-plot", "--workers", "2"]) == 0
+    assert [r["status"] for r in rows(out)] == ["converged"] * 12
+    assert {i: os.stat(os.path.join(out, load_sweep_names()[i])).st_mtime_ns for i in journaled} == stamps
+    assert not os.path.exists(journal)  # the manifest holds it all now
+
+
+def load_sweep_names():
+    from uaplan.batches import result_name
+
+    return [result_name(i, 12) for i in range(12)]
+
+
+def _alive(pid):
+    try:
+        with open(f"/proc/{pid}/stat") as f:
+            return f.read().rsplit(")", 1)[1].split()[0] != "Z"
+    except OSError:
+        return False
+
+
 def test_ctrl_c_stops_the_workers_and_keeps_what_is_done(tmp_path):
     out = str(tmp_path / "interrupted")
     process = subprocess.Popen([sys.executable, "-m", "uaplan.cli", "batch", SWEEP, "-o", out, "--workers", "2",
@@ -220,8 +263,7 @@ def test_ctrl_c_stops_the_workers_and_keeps_what_is_done(tmp_path):
     _, stderr = process.communicate(timeout=60)
     assert process.returncode == 130, stderr
     time.sleep(0.5)
-    assert not [p for p in workers if os.path.exists(f"/proc/{p}") and open(f"/proc/{p}/stat").read().split()[2]
-                != "Z"], "a worker outlived the batch"
+    assert not [p for p in workers if _alive(p)], "a worker outlived the batch"
     done = [r for r in rows(out) if r["status"] != "pending"]
     assert done and all(load_result(os.path.join(out, r["result"])).success for r in done)
     assert main(["batch", SWEEP, "-o", out, "--resume", "-q", "--no-plot"]) == 0

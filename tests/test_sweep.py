@@ -155,7 +155,7 @@ def test_built_in_code():
     assert isinstance(s, Sweep)
 
 
-@pytest.mark.parametrize("name", sorted(os.listdir(os.path.join(EXAMPLES, "sweeps"))))
+@pytest.mark.parametrize("name", sorted(n for n in os.listdir(os.path.join(EXAMPLES, "sweeps")) if n.endswith(".yaml")))
 def test_shipped_sweeps_are_valid(name):
     s = load_sweep(os.path.join(EXAMPLES, "sweeps", name))
     assert len(validate(s)) == len(s) >= 10

@@ -46,6 +46,8 @@ from .sweep import Sweep, load_sweep, shown, validate
 STATE_NAME, SUMMARY_NAME, JOURNAL_NAME = "sweep.json", "summary.png", "journal.jsonl"
 #: The manifest is rewritten at most this often [s] while a batch runs (the journal has each row).
 MANIFEST_INTERVAL = 2.0
+#: How often a local worker checks that the batch that started it is still there [s].
+ORPHAN_CHECK = 0.5
 STATE_FORMAT = 1
 #: Environment variables that pin the BLAS libraries of local workers to one thread each (the
 #: plans' matrices are small: threads would only compete with the other workers for the cores).
@@ -75,8 +77,18 @@ def _robots():
 
 
 def _worker_start() -> None:
-    """A local worker leaves Ctrl-C to the main process, which stops it."""
+    """A local worker leaves Ctrl-C to the main process, which stops it, and ends itself when
+    the main process is gone (killed outright, it cannot stop its workers; they would otherwise
+    wait for work forever, each holding the pool's pipes)."""
     signal.signal(signal.SIGINT, signal.SIG_IGN)
+    parent = os.getppid()
+
+    def watch() -> None:
+        while os.getppid() == parent:
+            time.sleep(ORPHAN_CHECK)
+        os._exit(1)
+
+    threading.Thread(target=watch, name="uaplan-orphan-check", daemon=True).start()
 
 
 def _warm_data(data: dict, warm: Mapping) -> dict:
