@@ -10,6 +10,7 @@ check that no input makes the process grow past it.
 """
 
 import copy
+import json
 import os
 import resource
 import subprocess
@@ -26,6 +27,7 @@ from hypothesis import strategies as st  # noqa: E402
 
 from conftest import URDF  # noqa: E402
 from uaplan.cli import main  # noqa: E402
+from uaplan.result import load_result  # noqa: E402
 
 BASE = {
     "robot": {"urdf": os.path.join(URDF, "rr.urdf"), "passive": ["elbow"], "friction": {"elbow": 0.15},
@@ -162,6 +164,76 @@ def test_mutated_sweep_files_through_batch(tmp_path_factory, capsys, path, value
     code, before, after = run_cli(capsys, directory, yaml.safe_dump(data), argv, limit=60.0)
     if code in (0, 1):
         assert "manifest.csv" in os.listdir(directory / "out")
+
+
+@pytest.fixture(scope="module")
+def finished_batch(tmp_path_factory):
+    """A finished batch of the SWEEP above (4 tasks): the directory a --resume reads back."""
+    directory = tmp_path_factory.mktemp("batch")
+    (directory / "base.yaml").write_text(yaml.safe_dump(BASE), encoding="utf-8")
+    (directory / "sweep.yaml").write_text(yaml.safe_dump(SWEEP), encoding="utf-8")
+    assert main(["batch", str(directory / "sweep.yaml"), "-o", str(directory / "out"), "--workers", "1", "-q",
+                 "--no-plot"]) in (0, 1)
+    return directory
+
+
+CELLS = ["", "abc", "nan", "-1", "1e999", "True", "pending", "error", "converged", "../../etc/passwd",
+         "task-0000.npz", "x" * 200_000, "\x00", "warm", "1,2", '"']
+
+
+@settings(max_examples=40, derandomize=True, deadline=None, suppress_health_check=list(HealthCheck))
+@given(data=st.data())
+def test_mutated_batch_directories_through_resume(finished_batch, tmp_path_factory, capsys, data):
+    """--resume reads back what a batch wrote: a manifest cell, a whole line, sweep.json, a journal
+    or a result file changed must end in exit 0, 1 or 2, never a traceback; 0 or 1 leave a whole
+    manifest whose done rows all have their result file."""
+    import csv
+    import shutil
+
+    root = tmp_path_factory.mktemp("fuzz")
+    for name in ("base.yaml", "sweep.yaml"):
+        shutil.copy(finished_batch / name, root / name)
+    out = root / "out"
+    shutil.copytree(finished_batch / "out", out)
+    manifest = out / "manifest.csv"
+    lines = manifest.read_text().splitlines()
+    how = data.draw(st.sampled_from(["cell", "line", "state", "journal", "result"]))
+    if how == "cell":
+        rows = list(csv.reader(lines))
+        i = data.draw(st.integers(0, len(rows) - 1))
+        j = data.draw(st.integers(0, len(rows[i]) - 1))
+        rows[i][j] = data.draw(st.sampled_from(CELLS))
+        with open(manifest, "w", newline="") as f:
+            csv.writer(f).writerows(rows)
+    elif how == "line":
+        i = data.draw(st.integers(0, len(lines) - 1))
+        change = data.draw(st.sampled_from(["drop", "twice", "cut"]))
+        lines = lines[:i] + ([] if change == "drop" else [lines[i]] * 2 if change == "twice" else [lines[i][:7]]) \
+            + lines[i + 1:]
+        manifest.write_text("\n".join(lines) + "\n")
+    elif how == "state":
+        (out / "sweep.json").write_text(data.draw(st.sampled_from(["", "{", "[]", '{"format": 1}', "x" * 3_000_000])))
+    elif how == "journal":
+        entry = {"task": data.draw(st.sampled_from([0, 3, -1, 99, "0", None])),
+                 "row": data.draw(st.sampled_from([{}, {"status": "converged"}, None, "x"]))}
+        (out / "journal.jsonl").write_text(json.dumps(entry) + "\n" + data.draw(st.sampled_from(["", "{", "\x00"])))
+    else:
+        name = data.draw(st.sampled_from(sorted(n for n in os.listdir(out) if n.endswith(".npz"))))
+        (out / name).write_bytes(data.draw(st.sampled_from([b"", b"PK", os.urandom(64)])))
+    before = {n: (out / n).read_bytes() for n in sorted(os.listdir(out))}
+    started = time.monotonic()
+    code = main(["batch", str(root / "sweep.yaml"), "-o", str(out), "--resume", "--workers", "1", "-q", "--no-plot"])
+    err = capsys.readouterr().err
+    after = {n: (out / n).read_bytes() for n in sorted(os.listdir(out))}
+    assert_clean_exit(code, err, before, after, started, limit=60.0)
+    if code in (0, 1):
+        with open(manifest, newline="") as f:
+            rows = list(csv.DictReader(f))
+        assert [r["task"] for r in rows] == ["0", "1", "2", "3"]
+        for r in rows:
+            assert r["status"] != "pending"
+            if r["status"] != "error":
+                load_result(os.path.join(out, r["result"]))
 
 
 @settings(max_examples=30, derandomize=True, deadline=None, suppress_health_check=list(HealthCheck))

@@ -214,20 +214,48 @@ def _read_state(path: str, option: str, shown_dir: str) -> dict:
                                              "choose another directory") from None
 
 
-def _checked_done(directory: str, rows: list[dict[str, str]], prints: list[str]) -> dict[int, dict]:
-    """The done tasks of a manifest being resumed whose result file is whole and of its task, with
-    their lambda and horizon; every other row is set back to pending."""
+def _well_formed(row: Mapping[str, str], name: str) -> bool:
+    """Whether a done row read back from a manifest or a journal is one uaplan wrote for this
+    task: a known status and start, numbers where numbers belong, its own result file's name."""
+    from .result import Status
+
+    statuses = {s.value for s in Status} | {ERROR}
+    if row.get("status") not in statuses or row.get("success") not in ("True", "False"):
+        return False
+    if row.get("start") not in ("cold", "warm", "warm, then cold"):
+        return False
+    if row["result"] != ("" if row["status"] == ERROR else name):
+        return False
+    try:
+        int(row["iterations"])
+        for column in ("time", "terminal_error", "margin", "cost"):
+            if row[column] != "":
+                float(row[column])
+    except (ValueError, KeyError, TypeError):
+        return False
+    return True
+
+
+def _checked_done(directory: str, rows: list[dict[str, str]], prints: list[str],
+                  names: list[str]) -> dict[int, dict]:
+    """The done tasks of a manifest being resumed: rows uaplan wrote (:func:`_well_formed`) whose
+    result file is whole and of its task, with their lambda and horizon; every other row is set
+    back to pending, to be planned again."""
     from .result import load_result
 
     done: dict[int, dict] = {}
     for index, row in enumerate(rows):
         if row["status"] == PENDING:
+            rows[index] = _pending_row(row)
+            continue
+        if not _well_formed(row, names[index]):
+            rows[index] = _pending_row(row)
             continue
         if row["status"] == ERROR:
             done[index] = {"lam": None, "horizon": None}
             continue
         try:
-            saved = load_result(os.path.join(directory, row["result"]))
+            saved = load_result(os.path.join(directory, names[index]))
             if saved.task_hash != prints[index] or str(saved.success) != row["success"]:
                 raise ResultFileError(row["result"], "is not this task's result")
             done[index] = {"lam": [float(v) for v in saved.lam], "horizon": float(saved.t[-1])}
@@ -331,7 +359,7 @@ def batch(
     pool, client, limit = None, None, None
     if executor is None and scheduler is not None:
         client = _distributed().Client(scheduler, timeout="20s")
-        executor = client.get_executor()
+        executor = client.get_executor(pure=False)  # (each task is planned, never taken from a cache)
         limit = 2 * max(1, sum(client.nthreads().values()))
     elif executor is not None:
         limit = getattr(executor, "_max_workers", None)  # a concurrent.futures pool's own size
@@ -398,10 +426,11 @@ class _Run:
     def resume(self, rows: list[dict[str, str]], prints: list[str]) -> None:
         """Take over the rows of the manifest and of the journal of an earlier run; keep the done
         tasks whose result file is whole and of its task."""
+        for index, row in enumerate(rows):  # the swept values are the sweep's own, not the file's
+            self.rows[index] = {**self.rows[index], **{k: row[k] for k in OUTCOME}}
         for index, row in _journal_rows(self.path(JOURNAL_NAME), len(rows)):
-            rows[index] = {**rows[index], **row}
-        self.rows[:] = rows
-        self.done = _checked_done(self.directory, self.rows, prints)
+            self.rows[index] = {**self.rows[index], **row}
+        self.done = _checked_done(self.directory, self.rows, prints, self.names)
 
     def chains_left(self) -> list[int]:
         return [c for c in range(len(self.chains)) if self.next_job(c) is not None]

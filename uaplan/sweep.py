@@ -229,10 +229,11 @@ class Sweep:
         return chains
 
     def fingerprint(self) -> str:
-        """A SHA-256 of the generated tasks and their chains: ``--resume`` continues only the sweep
-        that wrote the directory."""
-        text = json.dumps({"tasks": [t.data for t in self.tasks()], "chains": self.chains(),
-                           "base_dir": os.path.abspath(self.base_dir)}, sort_keys=True, default=str)
+        """A SHA-256 of the generated tasks (as written) and their chains: ``--resume`` continues
+        only the sweep that wrote the directory, also when both were moved elsewhere (each done
+        task's result file is then checked against its problem: the robot's model included)."""
+        text = json.dumps({"tasks": [t.data for t in self.tasks()], "chains": self.chains()}, sort_keys=True,
+                          default=str)
         return hashlib.sha256(text.encode()).hexdigest()
 
 
