@@ -169,9 +169,11 @@ def _workers_of(pid):
 
 
 def _done(directory):
+    """Tasks finished so far: the journal's lines (the manifest is rewritten only every 2 s)."""
     try:
-        return sum(r["status"] != "pending" for r in rows(directory))
-    except (OSError, KeyError):
+        with open(os.path.join(directory, "journal.jsonl")) as f:
+            return sum(line.endswith("}\n") for line in f)
+    except OSError:
         return 0
 
 

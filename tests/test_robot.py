@@ -66,6 +66,7 @@ def test_missing_urdf_and_unknown_catalogue_name():
         Robot.from_urdf("example-robot-data:nope", ["a"])
 
 
-def test_negative_friction_is_refused():
-    with pytest.raises(ModelError, match="friction of 'pendulum' must be >= 0"):
-        Robot.from_urdf(os.path.join(URDF, "pr.urdf"), ["pendulum"], friction={"pendulum": -1})
+def test_negative_or_absurd_friction_is_refused():
+    for value in (-1, 1e308, 1000.5):
+        with pytest.raises(ModelError, match=r"friction of 'pendulum' must be in \[0, 1000\]"):
+            Robot.from_urdf(os.path.join(URDF, "pr.urdf"), ["pendulum"], friction={"pendulum": value})

@@ -84,7 +84,7 @@ ERRORS = {
     "unknown catalogue robot": (lambda d: d["robot"].update(urdf="example-robot-data:nope"), "robot.urdf", "no robot 'nope'"),
     "unknown basis": (lambda d: d["control"].update(basis="wavelet"), "control.basis", "available: bspline, fourier, legendre"),
     "friction joint": (lambda d: d["robot"].update(friction={"elbow": 1}), "robot.friction.elbow", "not in the model (joints: cart, pendulum)"),
-    "negative friction": (lambda d: d["robot"].update(friction={"pendulum": -1}), "robot.friction.pendulum", "must be >= 0"),
+    "negative friction": (lambda d: d["robot"].update(friction={"pendulum": -1}), "robot.friction.pendulum", "must be in [0, 1000]"),
     "size key of another basis": (lambda d: d["control"].update(knots=6), "control.knots", "belongs to the bspline basis"),
     "bspline without knots": (lambda d: d.update(control={"basis": "bspline"}), "control.knots", "is required"),
     "too few knots": (lambda d: d.update(control={"basis": "bspline", "knots": 1}), "control.knots", "integer >= 2"),
