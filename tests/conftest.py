@@ -2,7 +2,10 @@
 
 from __future__ import annotations
 
+import atexit
 import os
+import shutil
+import tempfile
 
 import numpy as np
 import pytest
@@ -13,6 +16,12 @@ ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 URDF = os.path.join(ROOT, "urdf")
 EXAMPLES = os.path.join(ROOT, "examples")
 DATA = os.path.join(os.path.dirname(os.path.abspath(__file__)), "data")
+#: The working directory of the tests' subprocesses (``python -m uaplan.cli``, Dask's workers):
+#: outside the checkout, so that they import the installed uaplan - the one under test, with its
+#: compiled kernel - and not the checkout's sources ahead of it (``-m`` puts the working
+#: directory first on sys.path; in CI the checkout has no kernel built in place).
+OUTSIDE = tempfile.mkdtemp(prefix="uaplan-tests-cwd-")  # empty: nothing there to import
+atexit.register(shutil.rmtree, OUTSIDE, True)
 
 
 #: The paper's PR-bar task with friction on a 200-step grid, as a parsed task file: the base that

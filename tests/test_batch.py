@@ -15,7 +15,7 @@ import numpy as np
 import pytest
 import yaml
 
-from conftest import DATA, EXAMPLES
+from conftest import DATA, EXAMPLES, OUTSIDE
 import uaplan
 from uaplan.batches import run_task
 from uaplan.cli import main
@@ -37,7 +37,7 @@ def lambdas(directory):
 
 def uaplan_batch(*args, **kwargs):
     return subprocess.run([sys.executable, "-m", "uaplan.cli", "batch", *args], capture_output=True, text=True,
-                          timeout=600, **kwargs)
+                          timeout=600, cwd=OUTSIDE, **kwargs)
 
 
 @pytest.fixture(scope="module")
@@ -46,6 +46,17 @@ def two_workers(tmp_path_factory):
     run = uaplan_batch(SWEEP, "-o", out, "--workers", "2", "--parquet")
     assert run.returncode == 0, run.stderr
     return out
+
+
+def test_the_subprocesses_run_the_uaplan_under_test():
+    """The batch's command line, its local workers and Dask's workers import this uaplan, with
+    the same kernel: a checkout's sources ahead of the installed package would plan with the
+    Python kernel, and no lambda would equal the in-process runs' to the last bit."""
+    from uaplan.kernel import describe
+
+    code = "import uaplan, uaplan.kernel; print(uaplan.__file__); print(uaplan.kernel.describe())"
+    run = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=120, cwd=OUTSIDE)
+    assert run.stdout.splitlines() == [uaplan.__file__, describe()], run.stderr
 
 
 def test_every_task_is_planned_verified_and_written(two_workers):
@@ -180,7 +191,8 @@ def _done(directory):
 def test_a_killed_worker_then_resume_plans_every_task_exactly_once(tmp_path):
     out = str(tmp_path / "killed")
     process = subprocess.Popen([sys.executable, "-m", "uaplan.cli", "batch", SWEEP, "-o", out, "--workers", "2",
-                                "-q", "--no-plot"], stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+                                "-q", "--no-plot"], stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True,
+                               cwd=OUTSIDE)
     try:
         deadline = time.monotonic() + 120
         while _done(out) < 2 and time.monotonic() < deadline and process.poll() is None:
@@ -215,7 +227,8 @@ def test_a_killed_batch_loses_no_finished_task(tmp_path):
     but the journal holds every finished task's row, and its workers do not outlive it."""
     out = str(tmp_path / "lost")
     process = subprocess.Popen([sys.executable, "-m", "uaplan.cli", "batch", SWEEP, "-o", out, "--workers", "2",
-                                "-q", "--no-plot"], stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+                                "-q", "--no-plot"], stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True,
+                               cwd=OUTSIDE)
     deadline = time.monotonic() + 120
     journal = os.path.join(out, "journal.jsonl")
     while time.monotonic() < deadline and process.poll() is None:
@@ -256,7 +269,8 @@ def _alive(pid):
 def test_ctrl_c_stops_the_workers_and_keeps_what_is_done(tmp_path):
     out = str(tmp_path / "interrupted")
     process = subprocess.Popen([sys.executable, "-m", "uaplan.cli", "batch", SWEEP, "-o", out, "--workers", "2",
-                                "-q", "--no-plot"], stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+                                "-q", "--no-plot"], stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True,
+                               cwd=OUTSIDE)
     deadline = time.monotonic() + 120
     while _done(out) < 1 and time.monotonic() < deadline and process.poll() is None:
         time.sleep(0.01)
@@ -279,7 +293,7 @@ def test_a_task_that_fails_is_a_row_not_a_crash():
 
 
 def _start(command, log):
-    return subprocess.Popen(command, stdout=log, stderr=subprocess.STDOUT, start_new_session=True)
+    return subprocess.Popen(command, stdout=log, stderr=subprocess.STDOUT, start_new_session=True, cwd=OUTSIDE)
 
 
 def test_the_same_sweep_on_a_dask_cluster_gives_the_same_statuses_and_lambdas(two_workers, tmp_path):

@@ -7,7 +7,7 @@ import sys
 
 import numpy as np
 import pytest
-from conftest import EXAMPLES, finite_difference, pr_robot
+from conftest import EXAMPLES, OUTSIDE, finite_difference, pr_robot
 
 import uaplan
 from uaplan import Bound, FourierBasis, Problem, SolverSettings
@@ -219,7 +219,7 @@ def test_the_task_file_refuses_a_bad_free_horizon_with_exit_2(tmp_path, horizon,
     path = _write_task(tmp_path, horizon, objective)
     out = tmp_path / "out.npz"
     run = subprocess.run([sys.executable, "-m", "uaplan.cli", "solve", path, "-o", str(out)], capture_output=True,
-                         text=True, timeout=120)
+                         text=True, timeout=120, cwd=OUTSIDE)
     assert run.returncode == 2, run.stderr
     assert key in run.stderr and not out.exists()
 
@@ -230,12 +230,12 @@ def test_a_free_horizon_task_plans_saves_its_horizon_and_plots(tmp_path):
     assert task.problem.free_horizon == FreeHorizon(0.8, 1.5, 1.0)
     out = tmp_path / "plan.npz"
     run = subprocess.run([sys.executable, "-m", "uaplan.cli", "solve", path, "-o", str(out)], capture_output=True,
-                         text=True, timeout=300)
+                         text=True, timeout=300, cwd=OUTSIDE)
     assert run.returncode == 0, run.stdout + run.stderr
     assert "horizon: free in [0.8, 1.5] s" in run.stdout
     saved = np.load(out)
     assert 0.8 <= float(saved["horizon"]) <= 1.5 and float(saved["t"][-1]) == float(saved["horizon"])
     assert "planned horizon" in run.stdout
     plots = subprocess.run([sys.executable, "-m", "uaplan.cli", "plot", path, str(out), "--out", str(tmp_path)],
-                           capture_output=True, text=True, timeout=300)
+                           capture_output=True, text=True, timeout=300, cwd=OUTSIDE)
     assert plots.returncode == 0, plots.stderr
