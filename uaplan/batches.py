@@ -27,6 +27,7 @@ task's result file is whole and is of its task.
 from __future__ import annotations
 
 import copy
+import heapq
 import io
 import json
 import math
@@ -362,7 +363,8 @@ def batch(
         executor = client.get_executor(pure=False)  # (each task is planned, never taken from a cache)
         limit = 2 * max(1, sum(client.nthreads().values()))
     elif executor is not None:
-        limit = getattr(executor, "_max_workers", None)  # a concurrent.futures pool's own size
+        # a concurrent.futures pool's own size; for another executor, as many as local workers may be
+        limit = getattr(executor, "_max_workers", None) or limits.WORKERS
     todo = run.chains_left()
     try:
         with _single_threaded_blas():
@@ -489,20 +491,22 @@ class _Run:
             pass
 
     def execute(self, executor, limit: int | None, progress) -> None:
-        """Plan every task left: at most ``limit`` in flight (None: every chain's next at once),
+        """Plan every task left: at most ``limit`` in flight,
         the next submitted from the chain with the most tasks left, so that the chains end
         together; a failure of the executor (a worker died) stops new submissions and is
         recorded in ``table.interrupted``."""
         from concurrent.futures import FIRST_COMPLETED, wait
 
         started = time.perf_counter()
-        ready = set(self.chains_left())
+        # the chains whose next task may start, most tasks left first (a heap: a sweep of 10 000
+        # one-task chains would cost 10^8 comparisons if each submission looked at them all)
+        ready = [(-self.remaining(c), c) for c in self.chains_left()]
+        heapq.heapify(ready)
         inflight: dict[Any, int] = {}
 
         def fill() -> None:
             while ready and (limit is None or len(inflight) < limit):
-                c = max(ready, key=lambda c: (self.remaining(c), -c))
-                ready.discard(c)
+                _, c = heapq.heappop(ready)
                 job = self.next_job(c)
                 if job is not None:
                     inflight[executor.submit(run_task, job)] = c
@@ -525,7 +529,7 @@ class _Run:
                     if progress is not None:
                         progress(self.table, time.perf_counter() - started)
                     if self.table.interrupted is None and self.next_job(c) is not None:
-                        ready.add(c)
+                        heapq.heappush(ready, (-self.remaining(c), c))
                 if self.table.interrupted is None:
                     fill()
         finally:
