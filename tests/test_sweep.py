@@ -159,3 +159,48 @@ def test_built_in_code():
 def test_shipped_sweeps_are_valid(name):
     s = load_sweep(os.path.join(EXAMPLES, "sweeps", name))
     assert len(validate(s)) == len(s) >= 10
+
+
+def _table(statuses):
+    from uaplan.manifest import Table, pending
+
+    rows = []
+    for i, status in enumerate(statuses):
+        row = pending({"task": str(i), "horizon": repr(1.0 + 0.1 * i)})
+        if status != "pending":
+            row.update(status=status, success=str(status == "converged"), iterations=str(10 + i), time="0.5",
+                       terminal_error="1e-08" if status == "converged" else "0.3", result=f"task-{i:04d}.npz",
+                       start="cold")
+        rows.append(row)
+    return Table(["horizon"], rows)
+
+
+def test_the_progress_bar_counts_done_failed_and_time_left():
+    import io
+
+    from uaplan.cli import BatchProgress
+
+    stream = io.StringIO()
+    progress = BatchProgress(20, stream)
+    statuses = ["pending"] * 20
+    for k, status in enumerate(["converged", "stalled"] + ["converged"] * 8):
+        statuses[k] = status
+        progress(_table(statuses), elapsed=2.0 * (k + 1))
+    lines = stream.getvalue().splitlines()
+    assert len(lines) == 10  # piped: a line every twentieth of the sweep, 20 tasks
+    assert lines[-1].startswith("[" + "#" * 15 + "." * 15 + "] 10/20 tasks, 1 failed, 20 s")
+    assert lines[-1].endswith("about 20 s left")  # 10 left at 2 s each
+
+
+def test_the_summary_of_a_one_key_sweep_marks_failures_and_pending(tmp_path):
+    from PIL import Image
+
+    from uaplan.plots import plot_sweep
+
+    s = sweep(vary={"horizon": [1.0 + 0.1 * i for i in range(6)]})
+    path = plot_sweep(s, _table(["converged", "stalled", "converged", "converged", "pending", "pending"]),
+                      str(tmp_path / "summary.png"))
+    image = np.asarray(Image.open(path).convert("RGB"), int)
+    assert image.shape[1] > 800
+    red = (image[..., 0] > 200) & (image[..., 1] < 60) & (image[..., 2] < 60)
+    assert red.sum() > 20  # the failed task's cross, in red

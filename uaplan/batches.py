@@ -40,7 +40,8 @@ from typing import Any, Callable, Mapping
 
 from . import limits
 from .errors import OutputError, ProblemError, ResultFileError, TaskError, UaplanError, shorten, shorten_text
-from .manifest import CSV_NAME, ERROR, OUTCOME, PARQUET_NAME, PENDING, Table, parquet_available, read_csv, write_csv
+from .manifest import (CSV_NAME, ERROR, OUTCOME, PARQUET_NAME, PENDING, Table, parquet_available, pending,
+                       read_csv, write_csv)
 from .outputs import check_output_directory, write_atomically, write_text_atomically
 from .sweep import Sweep, load_sweep, shown, validate
 
@@ -247,10 +248,10 @@ def _checked_done(directory: str, rows: list[dict[str, str]], prints: list[str],
     done: dict[int, dict] = {}
     for index, row in enumerate(rows):
         if row["status"] == PENDING:
-            rows[index] = _pending_row(row)
+            rows[index] = pending(row)
             continue
         if not _well_formed(row, names[index]):
-            rows[index] = _pending_row(row)
+            rows[index] = pending(row)
             continue
         if row["status"] == ERROR:
             done[index] = {"lam": None, "horizon": None}
@@ -261,12 +262,8 @@ def _checked_done(directory: str, rows: list[dict[str, str]], prints: list[str],
                 raise ResultFileError(row["result"], "is not this task's result")
             done[index] = {"lam": [float(v) for v in saved.lam], "horizon": float(saved.t[-1])}
         except (ResultFileError, OSError, ValueError):
-            rows[index] = _pending_row(row)
+            rows[index] = pending(row)
     return done
-
-
-def _pending_row(row: Mapping[str, str]) -> dict[str, str]:
-    return {**row, **{name: "" for name in OUTCOME}, "status": PENDING, "success": "False"}
 
 
 def batch(
@@ -411,7 +408,7 @@ class _Run:
         self.sweep, self.directory, self.names = sweep, directory, names
         self.restarts, self.seed = restarts, seed
         self.keys = list(sweep.keys)
-        rows = [_pending_row({"task": str(t), **{k: shown(v) for k, v in zip(self.keys, combination)}})
+        rows = [pending({"task": str(t), **{k: shown(v) for k, v in zip(self.keys, combination)}})
                 for t, combination in enumerate(sweep.combinations())]
         self.table = Table(self.keys, rows)
         self.rows = self.table.rows

@@ -33,6 +33,12 @@ ERROR = "error"
 CSV_NAME, PARQUET_NAME = "manifest.csv", "manifest.parquet"
 
 
+def pending(row: dict[str, str]) -> dict[str, str]:
+    """The row with its outcome cleared: status ``pending``, not a success, every other outcome
+    column empty (its task number and swept values kept)."""
+    return {**row, **{name: "" for name in OUTCOME}, "status": PENDING, "success": "False"}
+
+
 def _float(text: str) -> float:
     try:
         return float(text) if text != "" else math.nan

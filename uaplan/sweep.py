@@ -82,9 +82,14 @@ def assign(data: dict, path: Sequence[str | int], value: Any, shown: str) -> Non
 
 
 def _count(value: Any, key: str) -> int:
-    if isinstance(value, bool) or not isinstance(value, int) or not 1 <= value <= limits.SWEEP_VALUES:
+    """A ``num`` or ``samples``: a positive integer as a task file's (:func:`uaplan.task._positive`),
+    at most ``limits.SWEEP_VALUES``."""
+    from .task import _positive
+
+    count = int(_positive(value, key, integer=True))
+    if count > limits.SWEEP_VALUES:
         raise TaskError(key, value, f"must be a positive integer, at most {limits.SWEEP_VALUES}")
-    return value
+    return count
 
 
 def _values(spec: Any, key: str, seed: int, position: int) -> tuple:
@@ -146,7 +151,7 @@ class Sweep:
         values: Per key, its values.
         combine: ``grid`` (every combination; the first key varies slowest) or ``zip``.
         continuation: The key along which tasks warm-start from their predecessor, or None for
-            cold starts only.
+            cold starts only (a sweep file's default is its first key; built in code, None).
         seed: The seed of random samples.
         path: The sweep file, or None for a sweep built in code.
         task_path: The base task file, or None.
@@ -166,8 +171,8 @@ class Sweep:
         key = "vary"
         if not isinstance(self.keys, tuple) or not 1 <= len(self.keys) <= limits.SWEEP_KEYS:
             raise TaskError(key, self.keys, f"must name 1 to {limits.SWEEP_KEYS} keys", self.path)
-        if len(self.values) != len(self.keys):
-            raise TaskError(key, self.values, "must give values for every key", self.path)
+        if len(self.values) != len(self.keys) or not all(len(v) for v in self.values):
+            raise TaskError(key, self.values, "must give at least one value for every key", self.path)
         for k in self.keys:
             parse_path(k)
         if self.combine not in COMBINE:
@@ -203,7 +208,15 @@ class Sweep:
         return list(itertools.product(*self.values))
 
     def tasks(self) -> list[SweepTask]:
-        """Every task: the base task with the values of its combination set."""
+        """Every task: the base task with the values of its combination set.  Built once per
+        sweep (validation, the fingerprint and the batch read the same list; none changes it)."""
+        built = self.__dict__.get("_tasks")
+        if built is None:
+            built = self._build_tasks()
+            object.__setattr__(self, "_tasks", built)  # a cache, not a field: replace() starts afresh
+        return built
+
+    def _build_tasks(self) -> list[SweepTask]:
         paths = [parse_path(k) for k in self.keys]
         tasks = []
         for index, combination in enumerate(self.combinations()):
