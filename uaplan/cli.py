@@ -409,16 +409,16 @@ def solve_command(args: argparse.Namespace) -> int:
     if args.plot is not None and drawable:
         from .plots import plot_result
 
-        for path in plot_result(problem, result, args.plot):
+        for path in plot_result(problem, result, args.plot, scene=task.scene):
             print(f"figure written to {path}")
     if args.html is not None and drawable:
         from .playback import export_html
 
-        print(f"animation written to {export_html(problem, result, task.urdf, args.html)}")
+        print(f"animation written to {export_html(problem, result, task.urdf, args.html, scene=task.scene)}")
     if args.play and drawable:
         from .playback import play
 
-        play(problem, result, task.urdf)
+        play(problem, result, task.urdf, scene=task.scene)
     return EXIT_SUCCESS if result.success else EXIT_FAILURE
 
 
@@ -428,7 +428,7 @@ def plot_command(args: argparse.Namespace) -> int:
 
     check_output_directory("--out", args.out, FIGURES, _inputs(task, args.result))
     result = _load_result_for(task, args.result)
-    for path in plot_result(task.problem, result, args.out):
+    for path in plot_result(task.problem, result, args.out, scene=task.scene):
         print(f"figure written to {path}")
     return EXIT_SUCCESS
 
@@ -441,9 +441,9 @@ def play_command(args: argparse.Namespace) -> int:
     from .playback import export_html, play
 
     if args.html is not None:
-        print(f"animation written to {export_html(task.problem, result, task.urdf, args.html)}")
+        print(f"animation written to {export_html(task.problem, result, task.urdf, args.html, scene=task.scene)}")
     else:
-        play(task.problem, result, task.urdf, loops=args.loops)
+        play(task.problem, result, task.urdf, loops=args.loops, scene=task.scene)
     return EXIT_SUCCESS
 
 
@@ -513,7 +513,7 @@ def track_command(args: argparse.Namespace) -> int:
 
             errors = [trial.terminal_error for trial in trials.closed_loop]
             median = trials.closed_loop[int(np.argsort(errors)[len(errors) // 2])]
-            print(f"animation written to {export_html(task.problem, result, task.urdf, args.html, median)} "
+            print(f"animation written to {export_html(task.problem, result, task.urdf, args.html, median, scene=task.scene)} "
                   f"(the plan and, in blue, the closed-loop trial of median terminal error "
                   f"{median.terminal_error:.3g})")
     return EXIT_SUCCESS

@@ -7,9 +7,10 @@ z is and how it changes (:meth:`~Constraint.values`, :meth:`~Constraint.jacobian
 else - the penalty (10) in :mod:`uaplan.penalty`, both kernels' integration, the dense
 re-simulation's :class:`~uaplan.verification.BoundReport`, the progress margin - asks only this
 interface.  The members here are the box bounds on one component of x, u or tau
-(:class:`StateBound`, :class:`ControlBound`, :class:`TorqueBound`, all a :class:`Bound`); a new
-kind (a distance to an obstacle) is one more subclass of :class:`Constraint` plus its task-file
-entry in :mod:`uaplan.task`.
+(:class:`StateBound`, :class:`ControlBound`, :class:`TorqueBound`, all a :class:`Bound`) and the
+clearance between links and obstacles (:class:`Clearance`, signed distances from
+:mod:`uaplan.collision`); a new kind is one more subclass of :class:`Constraint` plus its
+task-file entry in :mod:`uaplan.task`.
 
 The compiled kernel integrates a member whose :meth:`~Constraint.compiled_spec` names a kind it
 knows (``_kernel.BOUND_KINDS``); a problem with any other member runs on the Python kernel.
@@ -42,6 +43,8 @@ class Constraint(ABC):
     needs_torque: ClassVar[bool] = False
     #: Whether z depends on the state alone (then the start and a goal state must be inside).
     state_only: ClassVar[bool] = False
+    #: The figure panel the rows share (their unit), or None for one panel per row.
+    panel: ClassVar[str | None] = None
 
     labels: tuple[str, ...]
     lower: Any
@@ -246,3 +249,80 @@ class TorqueBound(Bound):
 #: The box bounds' kinds, for messages (``Bound(..., kind=...)`` takes one of these).
 KINDS = tuple(Bound._KINDS)
 
+
+
+class Clearance(Constraint):
+    """Signed distances between the robot's links and the world (or each other) at least ``lower``.
+
+    One row per pair of geometries that ``Scene.pairs(first, second)`` makes: ``first`` a link
+    or ``all``, ``second`` an obstacle, ``all`` obstacles or another link (self-collision).  The
+    distances and their gradients are :mod:`uaplan.collision`'s (coal's signed distance, exact
+    gradients from the witness points for convex geometry); the compiled kernel has no such
+    member, so a problem with one runs on the Python kernel.
+
+    Args:
+        scene: The :class:`~uaplan.collision.Scene`: the robot's collision geometry and the obstacles.
+        distance: The two names ``(first, second)``.
+        lower: The least distance [m] (0: touching is the limit; negative: that much penetration allowed).
+    """
+
+    kind = "distance"
+    state_only = True
+    #: A figure draws every clearance row in one panel.
+    panel = "distance [m]"
+
+    def __init__(self, scene, distance: Any, lower: float = 0.0):
+        from .collision import Scene
+
+        if not isinstance(scene, Scene):
+            raise ProblemError.of("scene", scene, "must be a uaplan Scene (the robot's collision geometry and the "
+                                                  "obstacles)")
+        if isinstance(distance, str) or not isinstance(distance, (list, tuple)) or len(distance) != 2:
+            raise ProblemError.of("distance", distance, "must be two names [link or all, obstacle, link or all]")
+        if isinstance(lower, bool) or not isinstance(lower, (int, float, np.integer, np.floating)) or \
+                not math.isfinite(lower) or abs(lower) > 10.0:
+            raise ProblemError.of("lower", lower, "must be a distance in [-10, 10] m")
+        self.scene = scene
+        self.names = (distance[0], distance[1])
+        self.pairs = tuple(scene.pairs(*self.names))
+        self.lower = float(lower)
+        self.upper = math.inf
+        self.labels = tuple(scene.label(p) for p in self.pairs)
+        self._data = scene.create_data()
+
+    def __reduce__(self):
+        return type(self), (self.scene, list(self.names), self.lower)
+
+    def __repr__(self):
+        return f"Clearance({self.scene!r}, distance={list(self.names)}, lower={self.lower})"
+
+    def __eq__(self, other):
+        return type(other) is type(self) and self.fingerprint_items() == other.fingerprint_items()
+
+    def __hash__(self):
+        return hash(self.labels)
+
+    def values(self, x, u=None, tau=None) -> np.ndarray:
+        x = np.asarray(x, float)
+        flat = x.reshape(-1, x.shape[-1])
+        robot = self.scene.robot
+        out = np.array([self._data.distances(robot.split(xk)[0], self.pairs) for xk in flat])
+        return out.reshape(*x.shape[:-1], self.size)
+
+    def jacobians(self, x, u=None, tau=None):
+        x = np.asarray(x, float)
+        robot = self.scene.robot
+        _, jac = self._data.distances_and_jacobians(robot.split(x)[0], self.pairs)
+        dx = np.zeros((self.size, x.shape[-1]))
+        dx[:, robot.pos_in_x] = jac  # d/dtheta: the tangent of a continuous joint is its unwrapped angle
+        return dx, np.zeros((self.size, 0 if u is None else np.shape(u)[-1])), None
+
+    def check(self, state_dim: int, control_dim: int) -> str | None:
+        if self.scene.robot.state_dim != state_dim:
+            return f"its scene's robot has {self.scene.robot.state_dim} states, the problem's {state_dim}"
+        return None
+
+    def fingerprint_items(self) -> tuple:
+        geometries = sorted({i for pair in self.pairs for i in pair})
+        return (self.kind, "\n".join(self.labels), [self.lower],
+                repr(tuple(self.scene.describe(i) for i in geometries)))

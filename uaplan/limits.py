@@ -85,3 +85,19 @@ SWEEP_KEYS = 16
 SWEEP_VALUES = 10_000
 WORKERS = 256
 MANIFEST_BYTES = 64 << 20
+
+# obstacles and clearance bounds (uaplan.obstacles, uaplan.collision)
+#: Most obstacles in a task.
+OBSTACLES = 256
+#: Largest coordinate or dimension of an obstacle [m].
+WORLD_SIZE = 1e3
+#: Largest |roll|, |pitch|, |yaw| of an obstacle [rad].
+ANGLE = 100.0
+#: Longest obstacle name.
+NAME_LENGTH = 100
+#: Largest mesh file of an obstacle.
+MESH_FILE_BYTES = 64 << 20
+#: Most vertices of a mesh (obstacle or robot collision mesh) whose convex hull is taken.
+MESH_VERTICES = 1_000_000
+#: Most (robot geometry, obstacle or other geometry) pairs of the clearance bounds.
+PAIRS = 1024

@@ -16,6 +16,7 @@ from typing import Any, NamedTuple
 import numpy as np
 import pinocchio as pin
 
+from .collision import scene_of
 from .errors import ModelError, shorten, shorten_text, shown_path
 from .outputs import check_output_file, write_text_atomically
 from .problem import Problem
@@ -29,7 +30,6 @@ GHOST_ALPHA = 0.25
 TARGET_RADIUS = 0.03
 #: The meshcat node that holds the robot, its goal ghost and the target (world coordinates below it).
 SCENE = "uaplan"
-
 
 def _viewer():
     """A meshcat viewer with its own local server (its banner is not printed: callers print the URL)."""
@@ -179,6 +179,59 @@ def _frame_camera(viewer, problem: Problem, result) -> Camera:
     return camera
 
 
+#: The colour of the obstacles (RGB) and their opacity.
+OBSTACLE_COLOR = 0x8C8C8C
+OBSTACLE_OPACITY = 0.6
+#: Edge length of the square drawn for a half-space [m] (its solid side: a thin slab below).
+HALFSPACE_SIDE = 4.0
+
+
+def _obstacle_object(obstacle):
+    """(meshcat geometry, 4x4 transform in the world) of an obstacle."""
+    import meshcat.geometry as g
+    import trimesh
+
+    spec = obstacle.spec()
+    shape = spec["shape"]
+    if shape == "halfspace":  # a thin slab whose top face is the boundary plane
+        n = np.asarray(spec["normal"])
+        z = np.array([0.0, 0.0, 1.0])
+        axis = np.cross(z, n)
+        angle = float(np.arctan2(np.linalg.norm(axis), z @ n))
+        R = pin.AngleAxis(angle, axis / np.linalg.norm(axis)).matrix() if np.linalg.norm(axis) > 1e-12 else \
+            (np.eye(3) if n[2] > 0 else np.diag([1.0, -1.0, -1.0]))
+        thickness = 0.01
+        transform = pin.SE3(R, spec["offset"] * n - 0.5 * thickness * n).homogeneous
+        return g.Box([HALFSPACE_SIDE, HALFSPACE_SIDE, thickness]), transform
+    transform = pin.SE3(obstacle.rotation, np.asarray(obstacle.position)).homogeneous
+    if shape == "sphere":
+        return g.Sphere(spec["radius"]), transform
+    if shape == "box":
+        return g.Box(spec["size"]), transform
+    if shape == "cylinder":  # meshcat's cylinder is along its y axis, coal's along z
+        turn = pin.SE3(pin.rpy.rpyToMatrix(np.pi / 2, 0.0, 0.0), np.zeros(3)).homogeneous
+        return g.Cylinder(spec["length"], spec["radius"]), transform @ turn
+    if shape == "capsule":
+        mesh = trimesh.creation.capsule(height=spec["length"], radius=spec["radius"])
+    else:  # a mesh: drawn as the convex hull that is planned around
+        mesh = trimesh.Trimesh(obstacle._local_outline(), process=False).convex_hull
+    return g.TriangularMeshGeometry(np.asarray(mesh.vertices), np.asarray(mesh.faces, dtype=np.uint32)), transform
+
+
+def _show_obstacles(viewer, scene) -> None:
+    """The scene's obstacles, grey, under ``SCENE/obstacles``."""
+    if scene is None:
+        return
+    import meshcat.geometry as g
+
+    material = g.MeshLambertMaterial(color=OBSTACLE_COLOR, opacity=OBSTACLE_OPACITY, transparent=True)
+    for obstacle in scene.obstacles:
+        geometry, transform = _obstacle_object(obstacle)
+        node = viewer[f"{SCENE}/obstacles/{obstacle.name}"]
+        node.set_object(geometry, material)
+        node.set_transform(transform)
+
+
 def _configurations(problem: Problem, result) -> tuple[np.ndarray, list[np.ndarray]]:
     """Frame times and Pinocchio configurations of the motion, resampled at FRAME_RATE."""
     return _motion_configurations(problem, result.t, result.x)
@@ -233,7 +286,8 @@ def _stop_server(viewer) -> None:
         process.wait(timeout=10)
 
 
-def play(problem: Problem, result, urdf: str, loops: int | None = None, open_browser: bool = False) -> str:
+def play(problem: Problem, result, urdf: str, loops: int | None = None, open_browser: bool = False,
+         scene=None) -> str:
     """Play the motion in meshcat in real time, looping, with the goal posture as a ghost (or the
     target of a frame goal as a sphere).
 
@@ -243,6 +297,8 @@ def play(problem: Problem, result, urdf: str, loops: int | None = None, open_bro
         urdf: The URDF (path or ``example-robot-data:NAME``) whose visual geometry is drawn.
         loops: Number of times to play the motion; ``None`` loops until interrupted.
         open_browser: Open the viewer in a browser.
+        scene: A :class:`~uaplan.collision.Scene` whose obstacles are drawn (a task's
+            ``task.scene``; by default those of the problem's clearance bounds).
 
     Returns:
         The viewer URL.
@@ -251,6 +307,7 @@ def play(problem: Problem, result, urdf: str, loops: int | None = None, open_bro
     try:
         moving, ghost = _visualizers(problem, urdf, viewer)
         _show_goal(viewer, ghost, problem)
+        _show_obstacles(viewer, scene_of(problem, scene))
         _frame_camera(viewer, problem, result)
         times, configurations = _configurations(problem, result)
         url = viewer.url()
@@ -276,18 +333,19 @@ def play(problem: Problem, result, urdf: str, loops: int | None = None, open_bro
 TRIAL_COLOR = (0.2, 0.45, 0.9, 0.55)
 
 
-def export_html(problem: Problem, result, urdf: str, path: str, trial=None) -> str:
+def export_html(problem: Problem, result, urdf: str, path: str, trial=None, scene=None) -> str:
     """Write a single self-contained HTML file that plays the motion offline, looping.
 
     The scene and the animation are recorded by a local meshcat server and packed, with meshcat's
     JavaScript, into one page (meshcat's static HTML export).  With ``trial`` (a
     :class:`~uaplan.closed_loop.Trial`: a simulated robot's run) that run plays beside the plan,
-    in blue.
+    in blue.  The obstacles of ``scene`` (by default those of the clearance bounds) are drawn grey.
     """
     viewer = _viewer()
     try:
         moving, ghost = _visualizers(problem, urdf, viewer)
         _show_goal(viewer, ghost, problem)
+        _show_obstacles(viewer, scene_of(problem, scene))
         _frame_camera(viewer, problem, result)
         _, configurations = _configurations(problem, result)
         moving.display(configurations[0])

@@ -11,6 +11,7 @@ from typing import Sequence
 
 import numpy as np
 
+from .collision import scene_of
 from .constraints import ControlBound, StateBound, TorqueBound
 from .errors import ResultFileError
 from .outputs import check_output_directory, check_output_file, write_atomically
@@ -50,25 +51,69 @@ def _save(fig, out_dir: str, name: str) -> str:
 
 def plot_bounds(problem: Problem, result, out_dir: str) -> str | None:
     """Each constrained quantity (a state, control or torque, a row of any constraint) against
-    time with its limits dotted (figs. 3 and 7)."""
+    time with its limits dotted (figs. 3 and 7); the rows of members that share a ``panel`` (the
+    clearances: one line per pair of geometries) in one panel."""
     if not problem.bounds:
         return None
     plt = _pyplot()
     tau = result.tau if any(b.needs_torque for b in problem.bounds) else None
-    rows = [(values, label, lower, upper) for bound in problem.bounds
-            for values, label, lower, upper in zip(np.asarray(bound.values(result.x, result.u, tau)).T,
-                                                   bound.labels, *bound.limits)]
-    fig, axes = plt.subplots(len(rows), 1, figsize=(7, 2.6 * len(rows)), squeeze=False)
-    for ax, (values, label, lower, upper) in zip(axes[:, 0], rows):
-        ax.plot(result.t, values, color="C0", label=label)
-        for limit in (lower, upper):
-            if np.isfinite(limit):
-                ax.axhline(limit, color="k", linestyle=":", linewidth=1.2)
-        ax.set_ylabel(label)
+    panels: dict[str, list] = {}  # panel name -> rows (values, label, lower, upper)
+    for bound in problem.bounds:
+        rows = zip(np.asarray(bound.values(result.x, result.u, tau)).reshape(len(result.t), -1).T,
+                   bound.labels, *bound.limits)
+        for values, label, lower, upper in rows:
+            panels.setdefault(bound.panel or f"row:{len(panels)}", []).append((values, label, lower, upper))
+    fig, axes = plt.subplots(len(panels), 1, figsize=(7, 2.6 * len(panels)), squeeze=False)
+    for ax, (name, rows) in zip(axes[:, 0], panels.items()):
+        shared = not name.startswith("row:")
+        limits_drawn = set()
+        for k, (values, label, lower, upper) in enumerate(rows):
+            ax.plot(result.t, values, color=f"C{k % 10}" if shared else "C0", label=label, linewidth=1.2)
+            for limit in (lower, upper):
+                if np.isfinite(limit) and float(limit) not in limits_drawn:
+                    ax.axhline(limit, color="k", linestyle=":", linewidth=1.2)
+                    limits_drawn.add(float(limit))
+        ax.set_ylabel(name if shared else rows[0][1])
+        if shared:
+            ax.legend(fontsize=7, ncol=max(1, min(4, len(rows) // 6 + 1)))
         ax.grid(alpha=0.3)
     axes[-1, 0].set_xlabel("t [s]")
     axes[0, 0].set_title("bounded quantities (limits dotted)")
     return _save(fig, out_dir, "bounds.png")
+
+
+def _hull_2d(points: np.ndarray) -> np.ndarray:
+    """The convex hull of 2-D points (Andrew's monotone chain), counter-clockwise."""
+    pts = sorted(map(tuple, np.round(points, 12)))
+    if len(pts) < 3:
+        return np.array(pts)
+
+    def half(seq):
+        chain: list = []
+        for p in seq:
+            while len(chain) >= 2 and ((chain[-1][0] - chain[-2][0]) * (p[1] - chain[-2][1])
+                                       - (chain[-1][1] - chain[-2][1]) * (p[0] - chain[-2][0])) <= 0:
+                chain.pop()
+            chain.append(p)
+        return chain
+
+    lower, upper = half(pts), half(reversed(pts))
+    return np.array(lower[:-1] + upper[:-1])
+
+
+def draw_obstacles(ax, scene, a: int, b: int) -> None:
+    """Each obstacle's outline projected on the world axes (a, b), filled grey and named."""
+    if scene is None:
+        return
+    for obstacle in scene.obstacles:
+        hull = _hull_2d(obstacle.outline()[:, [a, b]])
+        if len(hull) >= 3:
+            ax.fill(hull[:, 0], hull[:, 1], color="0.55", alpha=0.45, zorder=0)
+            centre = hull.mean(axis=0)
+            ax.annotate(obstacle.name, centre, fontsize=7, ha="center", va="center", color="0.2")
+        else:
+            ax.plot(hull[:, 0], hull[:, 1], color="0.4", linewidth=3)
+    ax.fill([], [], color="0.55", alpha=0.45, label="obstacles")
 
 
 def _label_state_axes(axes, labels) -> None:
@@ -163,9 +208,9 @@ def _plane(points: np.ndarray) -> tuple[int, int]:
     return int(first), int(second)
 
 
-def plot_path(problem: Problem, result, out_dir: str, postures: int = POSTURES) -> str:
+def plot_path(problem: Problem, result, out_dir: str, postures: int = POSTURES, scene=None) -> str:
     """Task-space path of the end of the last link, with the posture drawn every T / postures
-    (figs. 4 and 8)."""
+    (figs. 4 and 8) and the obstacles projected on the plane of the motion."""
     plt = _pyplot()
     robot = problem.robot
     frames = [robot.link_points(robot.split(x)[0]) for x in result.x]
@@ -197,20 +242,30 @@ def plot_path(problem: Problem, result, out_dir: str, postures: int = POSTURES) 
         ax.plot(path[:, a], path[:, b], color="C1", linewidth=1.5, label=f"{name} (goal point)")
         ax.plot(position[a], position[b], marker="x", color="C3", markersize=12, mew=2.5,
                 linestyle="none", label="target")
+    scene = scene_of(problem, scene)
+    if scene is not None:
+        # the robot's motion frames the picture (a half-space is clipped to it)
+        (x0, y0), (x1, y1) = points[..., [a, b]].reshape(-1, 2).min(axis=0), points[..., [a, b]].reshape(-1, 2).max(axis=0)
+        pad = 0.15 * max(x1 - x0, y1 - y0, 1e-3)
+        ax.set_xlim(x0 - pad, x1 + pad)
+        ax.set_ylim(y0 - pad, y1 + pad)
+        ax.autoscale(False)
+        draw_obstacles(ax, scene, a, b)
     ax.set_xlabel(f"{axis_names[a]} [m]")
     ax.set_ylabel(f"{axis_names[b]} [m]")
-    ax.set_aspect("equal", adjustable="datalim")
+    ax.set_aspect("equal", adjustable="datalim" if scene is None else "box")
     ax.grid(alpha=0.3)
     ax.legend(fontsize=8)
     ax.set_title(f"task-space path, posture every {problem.horizon / postures:g} s")
     return _save(fig, out_dir, "path.png")
 
 
-def plot_result(problem: Problem, result, out_dir: str) -> list[str]:
+def plot_result(problem: Problem, result, out_dir: str, scene=None) -> list[str]:
     """Write every figure of a plan into ``out_dir`` (created if needed); returns their paths.
 
     ``result`` is a :class:`~uaplan.result.PlanResult` or one read back with
-    :func:`~uaplan.result.load_result`.
+    :func:`~uaplan.result.load_result`; ``scene`` (a :class:`~uaplan.collision.Scene`, a task's
+    ``task.scene``) has its obstacles drawn in path.png (by default those of the clearance bounds).
     """
     out_dir = check_output_directory("out_dir", out_dir, FIGURES)
     problem = problem.at_horizon(float(result.t[-1]))  # a free horizon: the one planned
@@ -223,7 +278,7 @@ def plot_result(problem: Problem, result, out_dir: str) -> list[str]:
         plot_states(problem, result, out_dir),
         plot_controls(problem, result, out_dir),
         plot_convergence(problem, result, out_dir),
-        plot_path(problem, result, out_dir),
+        plot_path(problem, result, out_dir, scene=scene),
     ]
     return [p for p in paths if p is not None]
 

@@ -30,12 +30,15 @@ from .problem import Problem, SolverSettings
 from .robot import EXAMPLE_ROBOT_DATA_PREFIX, Robot, load_model
 from .tracking import INPUTS, TrackingSettings, TrackingWeights
 
-TOP_KEYS = ("robot", "horizon", "start", "goal", "bounds", "control", "objective", "solver", "tracking")
+TOP_KEYS = ("robot", "horizon", "start", "goal", "obstacles", "bounds", "control", "objective", "solver",
+            "tracking")
 #: The keys of the ``tracking`` section (the feedback gains of uaplan track).
 TRACKING_KEYS = ("state", "control", "final", "rate", "input")
 ROBOT_KEYS = ("urdf", "passive", "friction", "gravity", "mass_scale")
 FRAME_GOAL_KEYS = ("frame", "position", "point", "axes", "rest")
 BOUND_KEYS = ("joint", "quantity", "lower", "upper", "urdf_limit")
+#: The keys of a clearance bound (``bounds: - {distance: [link, obstacle], lower: 0.02}``).
+DISTANCE_KEYS = ("distance", "lower")
 #: Bounded quantities: state components, and the active joints' accelerations u and torques tau.
 QUANTITIES = {"position": "state", "velocity": "state", "acceleration": "control", "torque": "torque"}
 CONTROL_KEYS = ("basis", *(cls.size_key for cls in BASES.values()), "initial")
@@ -171,12 +174,16 @@ class Task:
         path: The task file (``None`` when built from a mapping without a file).
         urdf: The URDF as given (path resolved against the task file, or ``example-robot-data:NAME``).
         tracking: The feedback gains' settings of ``uaplan track`` (the ``tracking`` section).
+        scene: The robot's collision geometry and the ``obstacles`` (a
+            :class:`~uaplan.collision.Scene`), or None for a task with neither obstacles nor
+            clearance bounds.
     """
 
     problem: Problem
     path: str | None
     urdf: str
     tracking: TrackingSettings = TrackingSettings()
+    scene: Any = None
 
 
 def _yaml_loader():
@@ -243,8 +250,8 @@ def rewritten_task(path: str, output: str, robot: Mapping[str, Any] | None = Non
                    initial: np.ndarray | None = None, horizon: float | None = None) -> str:
     """The YAML text of the task file ``path`` changed for a file at ``output``: ``robot`` keys
     replaced (e.g. an identified ``mass_scale`` and ``friction``), ``control.initial`` set to
-    ``initial`` and a free horizon's ``initial`` to ``horizon``, a relative URDF path rebased on
-    ``output``'s folder; the text is validated as a task before it is returned."""
+    ``initial`` and a free horizon's ``initial`` to ``horizon``, a relative URDF path (and a mesh
+    obstacle's file) rebased on ``output``'s folder; the text is validated as a task before it is returned."""
     import yaml
 
     data = read_yaml(path)
@@ -256,6 +263,11 @@ def rewritten_task(path: str, output: str, robot: Mapping[str, Any] | None = Non
         robot_spec["urdf"] = os.path.relpath(os.path.join(base, urdf), target)
     robot_spec.update(robot or {})
     data["robot"] = robot_spec
+    if isinstance(data.get("obstacles"), list):  # a mesh obstacle's relative file, rebased too
+        data["obstacles"] = [
+            {**item, "file": os.path.relpath(os.path.join(base, item["file"]), target)}
+            if isinstance(item, Mapping) and isinstance(item.get("file"), str) and not os.path.isabs(item["file"])
+            else item for item in data["obstacles"]]
     if initial is not None:
         data["control"] = {**_mapping(data.get("control"), "control"), "initial": [float(v) for v in initial]}
     if horizon is not None and isinstance(data.get("horizon"), Mapping):
@@ -319,7 +331,11 @@ def task_from_mapping(data: Any, base_dir: str = ".", path: str | None = None,
     goal = _goal(robot, _required(data, "goal", "goal"))
 
     settings = _settings(data.get("solver"))
-    bounds, origins = _bounds(robot, data.get("bounds"))
+    obstacles = _obstacles(data.get("obstacles"), base_dir)
+    scene = None
+    if obstacles or any(isinstance(item, Mapping) and "distance" in item for item in data.get("bounds") or []):
+        scene = _scene(robot, urdf, obstacles)
+    bounds, origins = _bounds(robot, data.get("bounds"), scene)
     basis, initial = _control(robot, _required(data, "control", "control"), horizon)
     objective = _objective(robot, data.get("objective"), free_horizon is not None)
     try:
@@ -327,7 +343,62 @@ def task_from_mapping(data: Any, base_dir: str = ".", path: str | None = None,
                           free_horizon=free_horizon)
     except ProblemError as e:
         raise _problem_task_error(e, origins, passive) from e
-    return Task(problem, path, urdf, _tracking(robot, data.get("tracking")))
+    return Task(problem, path, urdf, _tracking(robot, data.get("tracking")), scene)
+
+
+def _obstacles(spec: Any, base_dir: str) -> list:
+    """The ``obstacles`` section: a list of ``{name, shape, ...}`` (:mod:`uaplan.obstacles`)."""
+    from .obstacles import SHAPES
+
+    if spec is None:
+        return []
+    spec = _list(spec, "obstacles", "{name, shape, ...}")
+    if len(spec) > limits.OBSTACLES:
+        raise TaskError("obstacles", f"<{len(spec)} entries>", f"has more than {limits.OBSTACLES} obstacles")
+    made = []
+    for i, item in enumerate(spec):
+        key = f"obstacles[{i}]"
+        item = _mapping(item, key)
+        shape = _name(_required(item, "shape", f"{key}.shape"), f"{key}.shape", tuple(SHAPES))
+        cls = SHAPES[shape]
+        allowed = ("name", "shape", *cls.keys) + (() if shape == "halfspace" else ("position", "rpy"))
+        _mapping(item, key, allowed)
+        arguments: dict[str, Any] = {"name": _required(item, "name", f"{key}.name")}
+        for name in allowed[2:]:
+            if name not in item:
+                continue
+            value = item[name]
+            if name == "file":
+                if not isinstance(value, str) or not value.strip() or "\0" in value:
+                    raise TaskError(f"{key}.file", value, "must be the path of a mesh file")
+                value = os.path.normpath(os.path.join(base_dir, value))
+            elif isinstance(value, list):
+                if len(value) != 3:
+                    raise TaskError(f"{key}.{name}", value, "must be a list of three numbers")
+                value = [parse_number(v, f"{key}.{name}[{j}]") for j, v in enumerate(value)]
+            else:
+                value = parse_number(value, f"{key}.{name}")
+            arguments[name] = value
+        try:
+            made.append(cls(**arguments))
+        except ModelError as e:
+            raise TaskError(f"{key}.{e.argument}" if e.argument else key, e.value, e.reason) from e
+        except TypeError:  # a required key of the shape is missing
+            missing = [k for k in cls.keys if k not in arguments and k != "scale" and k != "offset"]
+            raise TaskError(f"{key}.{missing[0] if missing else 'shape'}", MISSING,
+                            f"is required for a {shape}") from None
+    return made
+
+
+def _scene(robot: Robot, urdf: str, obstacles: list):
+    from .collision import Scene
+
+    try:
+        return Scene(robot, urdf, obstacles)
+    except ModelError as e:
+        if e.argument is not None and e.argument.startswith("obstacles["):
+            raise TaskError(e.argument, e.value, e.reason) from e
+        raise TaskError("robot.urdf", urdf, str(e)) from e
 
 
 def _tracking(robot: Robot, spec: Any) -> TrackingSettings:
@@ -497,7 +568,7 @@ def _goal(robot: Robot, spec: Any) -> np.ndarray | FrameGoal:
         raise _task_error(e, "goal", "goal", spec) from e
 
 
-def _bounds(robot: Robot, spec: Any) -> tuple[list[Constraint], list[int]]:
+def _bounds(robot: Robot, spec: Any, scene: Any = None) -> tuple[list[Constraint], list[int]]:
     """The constraints, and for each the index of the task-file entry it came from (one entry may
     expand into several, e.g. ``joint: all``).  An entry's kind is told by its first key, one of
     :data:`BOUND_ENTRIES`."""
@@ -513,7 +584,7 @@ def _bounds(robot: Robot, spec: Any) -> tuple[list[Constraint], list[int]]:
             item = _mapping(item, key, BOUND_KEYS)  # raises: not a mapping
         kinds = [entry for entry in BOUND_ENTRIES if entry in item]
         entry = kinds[0] if kinds else "joint"  # the joint entry names what is missing
-        for c in BOUND_ENTRIES[entry](robot, item, key):
+        for c in BOUND_ENTRIES[entry](robot, item, key, scene):
             identity = (c.kind, c.label, *map(tuple, c.limits))
             if identity in seen:
                 raise TaskError(key, dict(item), f"repeats bounds[{seen[identity]}] on {c.label}: "
@@ -527,7 +598,7 @@ def _bounds(robot: Robot, spec: Any) -> tuple[list[Constraint], list[int]]:
     return bounds, origins
 
 
-def _joint_bounds(robot: Robot, item: Any, key: str) -> list[Constraint]:
+def _joint_bounds(robot: Robot, item: Any, key: str, scene: Any = None) -> list[Constraint]:
     """``{joint, quantity, lower, upper}`` or ``{joint, quantity, urdf_limit: true}``: a bound
     on a joint's position, velocity, acceleration (its control) or torque; ``joint: all`` makes
     one per joint that has the quantity."""
@@ -572,9 +643,27 @@ def _joint_bounds(robot: Robot, item: Any, key: str) -> list[Constraint]:
     return made
 
 
+def _distance_bounds(robot: Robot, item: Any, key: str, scene: Any = None) -> list[Constraint]:
+    """``{distance: [LINK or all, OBSTACLE, LINK or all], lower: 0.02}``: a clearance bound, one
+    row per pair of geometries (:class:`~uaplan.constraints.Clearance`)."""
+    from .constraints import Clearance
+
+    item = _mapping(item, key, DISTANCE_KEYS)
+    names = _required(item, "distance", f"{key}.distance")
+    if not isinstance(names, list) or len(names) != 2 or not all(isinstance(n, str) for n in names):
+        raise TaskError(f"{key}.distance", names, "must be two names [link or all, obstacle or link or all]")
+    lower = parse_number(item.get("lower", 0.0), f"{key}.lower")
+    try:
+        return [Clearance(scene, names, lower)]
+    except ProblemError as e:  # (a ModelError of the scene names distance[0] or distance[1])
+        raise TaskError(f"{key}.{e.argument or 'distance'}", e.value, e.reason) from e
+
+
 #: The kinds of ``bounds`` entries, by the key that tells them apart, and their parsers
-#: (robot, entry, its key) -> constraints.  A new constraint kind adds its entry here.
-BOUND_ENTRIES: dict[str, Callable[[Robot, Any, str], list[Constraint]]] = {"joint": _joint_bounds}
+#: (robot, entry, its key, the scene or None) -> constraints.  A new constraint kind adds its
+#: entry here.
+BOUND_ENTRIES: dict[str, Callable[[Robot, Any, str, Any], list[Constraint]]] = {
+    "joint": _joint_bounds, "distance": _distance_bounds}
 
 
 def _article(word: str) -> str:

@@ -38,6 +38,7 @@
       <geometry><box size="0.12 0.07 0.05"/></geometry>
       <material name="cart"/>
     </visual>
+    <collision><origin xyz="0 0 -0.03" rpy="0 0 0"/><geometry><box size="0.12 0.07 0.05"/></geometry></collision>
   </link>
 
   <joint name="pendulum" type="revolute">
@@ -67,6 +68,8 @@
       <geometry><sphere radius="0.02"/></geometry>
       <material name="bob"/>
     </visual>
+    <collision><origin xyz="0.1 0 0" rpy="0 1.5707963267948966 0"/><geometry><cylinder radius="0.006" length="0.2"/></geometry></collision>
+    <collision><origin xyz="0.2 0 0" rpy="0 0 0"/><geometry><sphere radius="0.02"/></geometry></collision>
   </link>
 
   <joint name="tip" type="fixed">

@@ -42,6 +42,7 @@
       <geometry><cylinder radius="0.025" length="0.04"/></geometry>
       <material name="joint"/>
     </visual>
+    <collision><origin xyz="0.25 0 0" rpy="0 1.5707963267948966 0"/><geometry><cylinder radius="0.015" length="0.5"/></geometry></collision>
   </link>
 
   <joint name="elbow" type="revolute">
@@ -69,6 +70,7 @@
       <geometry><cylinder radius="0.02" length="0.04"/></geometry>
       <material name="joint"/>
     </visual>
+    <collision><origin xyz="0.25 0 0" rpy="0 1.5707963267948966 0"/><geometry><cylinder radius="0.012" length="0.5"/></geometry></collision>
   </link>
 
   <joint name="tip" type="fixed">

@@ -8,18 +8,21 @@
       <inertia ixx="0" ixy="0" ixz="0" iyy="0.020833333333333332" iyz="0" izz="0.020833333333333332"/></inertial>
     <visual><origin xyz="0.25 0 0" rpy="0 1.5707963267948966 0"/><geometry><cylinder radius="0.012" length="0.5"/></geometry>
       <material name="a"><color rgba="0.2 0.35 0.7 1"/></material></visual>
+    <collision><origin xyz="0.25 0 0" rpy="0 1.5707963267948966 0"/><geometry><cylinder radius="0.012" length="0.5"/></geometry></collision>
   </link>
   <link name="link2">
     <inertial><origin xyz="0.2 0 0"/><mass value="0.5"/>
       <inertia ixx="0" ixy="0" ixz="0" iyy="0.006666666666666668" iyz="0" izz="0.006666666666666668"/></inertial>
     <visual><origin xyz="0.2 0 0" rpy="0 1.5707963267948966 0"/><geometry><cylinder radius="0.012" length="0.4"/></geometry>
       <material name="b"><color rgba="0.85 0.45 0.1 1"/></material></visual>
+    <collision><origin xyz="0.2 0 0" rpy="0 1.5707963267948966 0"/><geometry><cylinder radius="0.012" length="0.4"/></geometry></collision>
   </link>
   <link name="link3">
     <inertial><origin xyz="0.15 0 0"/><mass value="0.3"/>
       <inertia ixx="0" ixy="0" ixz="0" iyy="0.00225" iyz="0" izz="0.00225"/></inertial>
     <visual><origin xyz="0.15 0 0" rpy="0 1.5707963267948966 0"/><geometry><cylinder radius="0.012" length="0.3"/></geometry>
       <material name="b"><color rgba="0.85 0.45 0.1 1"/></material></visual>
+    <collision><origin xyz="0.15 0 0" rpy="0 1.5707963267948966 0"/><geometry><cylinder radius="0.012" length="0.3"/></geometry></collision>
   </link>
   <joint name="shoulder" type="revolute">
     <parent link="base"/><child link="link1"/><origin xyz="0.0 0 0"/><axis xyz="0 0 1"/>

@@ -1,0 +1,302 @@
+"""Signed distances between the robot's links and the world, with their gradients.
+
+A :class:`Scene` holds the robot's collision geometry, read from the URDF's ``<collision>``
+elements by Pinocchio (``buildGeomFromUrdf``; a mesh is replaced by its convex hull), and the
+obstacles of :mod:`uaplan.obstacles`, fixed to the world.  :meth:`Scene.pairs` turns a clearance
+bound's two names (a link, an obstacle, or ``all``) into pairs of geometries, and a
+:class:`SceneData` evaluates them:
+
+    d(q)     = coal's signed distance (negative in penetration: minus the depth),
+    dd/dq    = n . (J_2(p_2) - J_1(p_1)),
+
+with the witness points p_1, p_2 and the normal n (from geometry 1 towards geometry 2) of coal's
+result, and J_i(p) the Jacobian of the point p fixed to geometry i's joint (Pinocchio's joint
+Jacobian moved to p).  For convex geometries with unique witness points this is the exact
+gradient: the witness points move, but along the surfaces, which n is normal to.
+"""
+
+from __future__ import annotations
+
+import os
+from typing import Any, Sequence
+
+import numpy as np
+import pinocchio as pin
+
+from . import limits
+from .errors import ModelError, listing, shorten, shown_path
+from .obstacles import Obstacle
+from .robot import Robot, captured_stderr, resolve_urdf
+
+#: GJK and EPA tolerances of coal: well below the planner's tolerances, so that distances and
+#: their gradients agree with finite differences to about 1e-7 (EPA, in penetration, 1e-5).
+#: EPA at 1e-10 gives up on some cylinder pairs (coal then returns -DBL_MAX); where the first
+#: tolerance fails the distance is asked again at the second.
+GJK_TOLERANCE = 1e-10
+EPA_TOLERANCES = (1e-8, 1e-5)
+
+
+def _package_dirs() -> list[str]:
+    """Where ``package://`` meshes are looked for: example-robot-data's share directory."""
+    try:
+        import example_robot_data
+
+        robots = example_robot_data.getModelPath("")
+        return [os.path.dirname(os.path.dirname(os.path.normpath(robots)))]
+    except Exception:  # pragma: no cover - example-robot-data is a dependency
+        return []
+
+
+def robot_geometry(robot: Robot, urdf: str) -> "pin.GeometryModel":
+    """The URDF's collision geometry for ``robot``'s model, each mesh replaced by its convex hull."""
+    path = resolve_urdf(urdf)
+    with captured_stderr() as printed:
+        try:
+            geometry = pin.buildGeomFromUrdf(robot.model, path, pin.GeometryType.COLLISION,
+                                             package_dirs=_package_dirs())
+        except Exception as e:
+            detail = "; ".join(printed[:2]) or str(e)
+            raise ModelError(f"collision geometry of {shown_path(urdf)} could not be loaded: {shorten(detail)}") \
+                from None
+    for g in geometry.geometryObjects:
+        mesh = getattr(g, "meshPath", "")
+        if type(g.geometry).__name__.startswith("BVHModel"):
+            if g.geometry.num_vertices > limits.MESH_VERTICES:
+                raise ModelError(f"collision mesh {shown_path(mesh)} of {shorten(g.name)} has "
+                                 f"{g.geometry.num_vertices} vertices, more than the limit of {limits.MESH_VERTICES}")
+            g.geometry = _hull(g.geometry, mesh)
+    return geometry
+
+
+def _hull(mesh, name: str):
+    mesh.buildConvexHull(True, "Qt")
+    if mesh.convex is None:
+        raise ModelError(f"collision mesh {shown_path(name)} has no convex hull")
+    return mesh.convex
+
+
+class Scene:
+    """The robot's collision geometry and the obstacles, in one Pinocchio ``GeometryModel``.
+
+    Args:
+        robot: The robot.
+        urdf: Its URDF (a path or ``example-robot-data:NAME``), whose ``<collision>`` elements are read.
+        obstacles: The world's :class:`~uaplan.obstacles.Obstacle` s (their names must differ from
+            each other and from the URDF's links).
+    """
+
+    def __init__(self, robot: Robot, urdf: str, obstacles: Sequence[Obstacle] = ()):
+        if not isinstance(robot, Robot):
+            raise ModelError.of("robot", robot, "must be a uaplan.Robot")
+        if not isinstance(urdf, (str, os.PathLike)):
+            raise ModelError.of("urdf", urdf, "must be the robot's URDF (a path or example-robot-data:NAME)")
+        self.robot = robot
+        self.urdf = os.fspath(urdf)
+        if isinstance(obstacles, Obstacle) or not isinstance(obstacles, Sequence):
+            raise ModelError.of("obstacles", obstacles, "must be a list of obstacles")
+        if len(obstacles) > limits.OBSTACLES:
+            raise ModelError.of("obstacles", f"<{len(obstacles)} obstacles>", f"more than the limit of "
+                                                                             f"{limits.OBSTACLES}")
+        self.obstacles = tuple(obstacles)
+        model = robot.model
+        self.links = [f.name for f in model.frames if f.type == pin.FrameType.BODY]
+        seen: dict[str, int] = {}
+        for i, o in enumerate(self.obstacles):
+            if not isinstance(o, Obstacle):
+                raise ModelError.of(f"obstacles[{i}]", o, "must be a uaplan Obstacle (such as Sphere)")
+            if o.name in self.links:
+                raise ModelError(f"obstacle {shorten(o.name)} has the name of a link of {shown_path(urdf)}: give it "
+                                 "another", f"obstacles[{i}].name", o.name)
+            if o.name in seen:
+                raise ModelError(f"obstacles[{i}] repeats the name {shorten(o.name)} of obstacles[{seen[o.name]}]",
+                                 f"obstacles[{i}].name", o.name)
+            seen[o.name] = i
+        self.geometry = robot_geometry(robot, self.urdf)
+        #: The robot's geometries: (link name, joint id) per geometry index.
+        self.owner: list[tuple[str, int]] = [(model.frames[g.parentFrame].name, int(g.parentJoint))
+                                             for g in self.geometry.geometryObjects]
+        self._robot_count = len(self.owner)
+        for o in self.obstacles:
+            placement = pin.SE3(o.rotation, np.array(o.position))
+            self.geometry.addGeometryObject(pin.GeometryObject(o.name, 0, 0, placement, o.geometry()))
+            self.owner.append((o.name, 0))
+        self._obstacle_index = {o.name: self._robot_count + i for i, o in enumerate(self.obstacles)}
+        self._names = [g.name for g in self.geometry.geometryObjects]
+
+    def __reduce__(self):
+        return type(self), (self.robot, self.urdf, self.obstacles)
+
+    def __repr__(self) -> str:
+        return f"Scene({self.urdf!r}, obstacles=[{', '.join(o.name for o in self.obstacles)}])"
+
+    # ------------------------------------------------------------------------------------------
+    def link_geometries(self, link: str) -> list[int]:
+        """The geometry indices of a link's collision elements."""
+        return [i for i in range(self._robot_count) if self.owner[i][0] == link]
+
+    @property
+    def collision_links(self) -> list[str]:
+        """The links that have collision geometry, in model order."""
+        return list(dict.fromkeys(self.owner[i][0] for i in range(self._robot_count)))
+
+    def _moving(self, link: str) -> bool:
+        return self.owner[self.link_geometries(link)[0]][1] != 0
+
+    def _adjacent(self, a: str, b: str) -> bool:
+        """Links on one body or on bodies joined by one joint (they touch at the joint)."""
+        ja, jb = self.owner[self.link_geometries(a)[0]][1], self.owner[self.link_geometries(b)[0]][1]
+        parents = self.robot.model.parents
+        return ja == jb or parents[ja] == jb or parents[jb] == ja
+
+    def _link(self, name: str, key: str) -> str:
+        if name in self.collision_links:
+            return name
+        if name in self.links:
+            raise ModelError(f"link {shorten(name)} of {shown_path(self.urdf)} has no <collision> geometry (links "
+                             f"with collision geometry: {listing(self.collision_links) or 'none'})", key, name)
+        raise ModelError(f"{shorten(name)} is no link of {shown_path(self.urdf)} with collision geometry "
+                         f"(links: {listing(self.collision_links) or 'none'}; or all)", key, name)
+
+    def pairs(self, first: Any, second: Any) -> list[tuple[int, int]]:
+        """Geometry pairs (i, j) of a clearance bound between ``first`` (a link, or ``all``: every
+        link that has collision geometry and moves) and ``second`` (an obstacle, ``all`` obstacles,
+        or another link: then ``all`` skips the links adjacent to it)."""
+        for key, name in (("distance[0]", first), ("distance[1]", second)):
+            if not isinstance(name, str):
+                raise ModelError.of(key, name, "must be the name of a link, an obstacle or all")
+        if first in self._obstacle_index:
+            raise ModelError(f"the first name of a clearance bound is a link (or all), got the obstacle "
+                             f"{shorten(first)}: write [link, {shorten(first)}]", "distance[0]", first)
+        if second == "all" or second in self._obstacle_index:
+            obstacles = list(self._obstacle_index) if second == "all" else [second]
+            if not obstacles:
+                raise ModelError("distance[1] = 'all': the task has no obstacles", "distance[1]", second)
+            links = ([link for link in self.collision_links if self._moving(link)] if first == "all"
+                     else [self._link(first, "distance[0]")])
+            pairs = [(i, self._obstacle_index[o]) for link in links for i in self.link_geometries(link)
+                     for o in obstacles]
+        elif second in self.links:
+            other = self._link(second, "distance[1]")
+            if first == "all":
+                links = [link for link in self.collision_links if link != other and self._moving(link)
+                         and not self._adjacent(link, other)]
+            else:
+                links = [self._link(first, "distance[0]")]
+                if links[0] == other:
+                    raise ModelError(f"a clearance bound between {shorten(other)} and itself", "distance[1]", second)
+            pairs = [(i, j) for link in links for i in self.link_geometries(link) for j in self.link_geometries(other)]
+        else:
+            raise ModelError(f"{shorten(second)} is neither an obstacle ({listing(list(self._obstacle_index)) or 'none'})"
+                             f" nor a link of {shown_path(self.urdf)} (links with collision geometry: "
+                             f"{listing(self.collision_links) or 'none'}), nor all", "distance[1]", second)
+        if not pairs:
+            raise ModelError(f"the clearance bound [{shorten(first)}, {shorten(second)}] has no pair of geometries "
+                             "(all skips links without collision geometry, fixed to the world or adjacent)",
+                             "distance", [first, second])
+        if len(pairs) > limits.PAIRS:
+            raise ModelError(f"the clearance bound [{shorten(first)}, {shorten(second)}] makes {len(pairs)} pairs, "
+                             f"more than the limit of {limits.PAIRS}", "distance", [first, second])
+        return pairs
+
+    def label(self, pair: tuple[int, int]) -> str:
+        """A pair's name: ``link-obstacle`` (a geometry's own name where its link has several)."""
+        def name(i: int) -> str:
+            owner = self.owner[i][0]
+            return owner if i >= self._robot_count or len(self.link_geometries(owner)) == 1 else self._names[i]
+        return f"{name(pair[0])}-{name(pair[1])}"
+
+    def describe(self, i: int) -> tuple:
+        """What identifies geometry i (for fingerprints): its name, kind and placement."""
+        g = self.geometry.geometryObjects[i]
+        if i >= self._robot_count:
+            spec = self.obstacles[i - self._robot_count].spec()
+            return tuple(sorted((k, str(v)) for k, v in spec.items()))
+        shape = g.geometry
+        numbers = [getattr(shape, a) for a in ("radius", "halfLength") if hasattr(shape, a)]
+        if hasattr(shape, "halfSide"):
+            numbers += list(np.asarray(shape.halfSide).ravel())
+        if hasattr(shape, "num_points"):
+            numbers += list(np.asarray(shape.points()).ravel()[:30])
+        return (g.name, type(shape).__name__, tuple(np.round(np.asarray(g.placement.homogeneous).ravel(), 12).tolist()),
+                tuple(np.round(np.asarray(numbers, float), 12).tolist()))
+
+    def create_data(self) -> "SceneData":
+        return SceneData(self)
+
+
+def scene_of(problem, scene: "Scene | None" = None) -> "Scene | None":
+    """The scene whose obstacles figures and animations draw: ``scene`` where given, else the
+    scene of the problem's first clearance bound, else None."""
+    if scene is not None:
+        return scene
+    return next((b.scene for b in problem.bounds if isinstance(getattr(b, "scene", None), Scene)), None)
+
+
+class SceneData:
+    """The buffers of a scene's evaluations (Pinocchio's Data and GeometryData, coal's request)."""
+
+    def __init__(self, scene: Scene):
+        import coal
+
+        self.scene = scene
+        self.data = scene.robot.model.createData()
+        self.geometry = pin.GeometryData(scene.geometry)
+        self.request = coal.DistanceRequest()
+        self.request.gjk_tolerance = GJK_TOLERANCE
+        self.request.epa_tolerance = EPA_TOLERANCES[0]
+        self.result = coal.DistanceResult()
+        self._shapes = [g.geometry for g in scene.geometry.geometryObjects]
+        self._names = [g.name for g in scene.geometry.geometryObjects]
+        self._coal = coal
+
+    def _place(self, theta: np.ndarray, jacobians: bool) -> None:
+        robot, model = self.scene.robot, self.scene.robot.model
+        q = robot.configuration(theta)
+        if jacobians:
+            pin.computeJointJacobians(model, self.data, q)  # (and the joints' placements)
+        else:
+            pin.forwardKinematics(model, self.data, q)
+        pin.updateGeometryPlacements(model, self.data, self.scene.geometry, self.geometry)
+
+    def _distance(self, i: int, j: int) -> float:
+        coal, placements = self._coal, self.geometry.oMg
+        a, b = placements[i], placements[j]
+        ta, tb = coal.Transform3s(a.rotation, a.translation), coal.Transform3s(b.rotation, b.translation)
+        self.result.clear()
+        d = coal.distance(self._shapes[i], ta, self._shapes[j], tb, self.request, self.result)
+        if abs(d) < 1e300:
+            return d
+        for tolerance in EPA_TOLERANCES[1:]:  # EPA gave up (coal's -DBL_MAX): a looser tolerance
+            self.request.epa_tolerance = tolerance
+            self.result.clear()
+            d = coal.distance(self._shapes[i], ta, self._shapes[j], tb, self.request, self.result)
+            self.request.epa_tolerance = EPA_TOLERANCES[0]
+            if abs(d) < 1e300:
+                return d
+        raise ModelError(f"coal could not measure the penetration of {self._names[i]} and {self._names[j]}")
+
+    def distances(self, theta: np.ndarray, pairs: Sequence[tuple[int, int]]) -> np.ndarray:
+        """Signed distances of the pairs at planning coordinates theta (v order) (len(pairs),)."""
+        self._place(theta, False)
+        return np.array([self._distance(i, j) for i, j in pairs])
+
+    def distances_and_jacobians(self, theta: np.ndarray, pairs: Sequence[tuple[int, int]]):
+        """(d (P,), dd/dtheta (P, nv)) at planning coordinates theta."""
+        self._place(theta, True)
+        model, owner = self.scene.robot.model, self.scene.owner
+        d = np.empty(len(pairs))
+        jac = np.zeros((len(pairs), model.nv))
+        for row, (i, j) in enumerate(pairs):
+            d[row] = self._distance(i, j)
+            n0, n1, n2 = self.result.normal
+            for geometry, point, sign in ((i, self.result.getNearestPoint1(), -1.0),
+                                          (j, self.result.getNearestPoint2(), 1.0)):
+                joint = owner[geometry][1]
+                if joint == 0:
+                    continue
+                J = pin.getJointJacobian(model, self.data, joint, pin.ReferenceFrame.LOCAL_WORLD_ALIGNED)
+                l0, l1, l2 = point - self.data.oMi[joint].translation
+                # the point's velocity: v + omega x lever; n . (omega x lever) = (lever x n) . omega
+                row_n = np.array([n0, n1, n2, l1 * n2 - l2 * n1, l2 * n0 - l0 * n2, l0 * n1 - l1 * n0])
+                jac[row] += sign * (row_n @ J)
+        return d, jac
