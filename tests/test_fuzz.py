@@ -130,6 +130,30 @@ def test_mutated_task_files_through_solve(tmp_path_factory, capsys, path, value)
         assert after == sorted(before + ["r.npz"])
 
 
+#: Obstacles of every shape and clearance bounds (to an obstacle, to all, self-collision): their
+#: entries are fuzzed on top of BASE, through check and a 2-iteration solve.
+OBSTACLES = {**BASE, "obstacles": [
+    {"name": "post", "shape": "sphere", "radius": 0.05, "position": [0.05, 0.3, 0]},
+    {"name": "wall", "shape": "box", "size": [0.1, 0.4, 0.2], "position": [-0.5, 0.0, 0], "rpy": [0, 0, 0.3]},
+    {"name": "bar", "shape": "capsule", "radius": 0.03, "length": 0.3, "position": [0.0, -0.8, 0], "rpy": [1.57, 0, 0]},
+    {"name": "can", "shape": "cylinder", "radius": 0.05, "length": 0.2, "position": [-0.4, -0.6, 0]},
+    {"name": "floor", "shape": "halfspace", "normal": [0, 0, 1], "offset": -0.5}],
+    "bounds": BASE["bounds"] + [{"distance": ["all", "post"], "lower": 0.02}, {"distance": ["link2", "all"]},
+                                {"distance": ["link1", "link2"], "lower": -0.1}]}
+OBSTACLE_PATHS = [p for p in paths(OBSTACLES) if p and (p[0] == "obstacles" or p[:2] in (("bounds", 1), ("bounds", 2),
+                                                                                          ("bounds", 3)))]
+
+
+@settings(max_examples=30, derandomize=True, deadline=None, suppress_health_check=list(HealthCheck))
+@given(path=st.sampled_from(OBSTACLE_PATHS), value=st.sampled_from(HOSTILE))
+def test_mutated_obstacles(tmp_path_factory, capsys, path, value):
+    data = mutate(path, value, OBSTACLES)
+    argv = ["solve", "{task}", "-o", "{dir}/r.npz", "--quiet"]
+    code, before, after = run_cli(capsys, tmp_path_factory.mktemp("fuzz"), yaml.safe_dump(data), argv, limit=60.0)
+    if code in (0, 1):
+        assert after == sorted(before + ["r.npz"])
+
+
 #: BASE without its discretization keys: the automatic grid (uaplan/discretization.py), whose
 #: checks may grow it within the two iterations, under every mutation of the rest.
 AUTOMATIC = {**BASE, "solver": {k: v for k, v in BASE["solver"].items() if k not in ("steps", "integrator")}}

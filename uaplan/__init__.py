@@ -55,6 +55,15 @@ _HOMES = {
     "Table": "manifest",
     "Problem": "problem",
     "SolverSettings": "problem",
+    "Clearance": "constraints",
+    "Scene": "collision",
+    "Obstacle": "obstacles",
+    "Sphere": "obstacles",
+    "Box": "obstacles",
+    "Capsule": "obstacles",
+    "Cylinder": "obstacles",
+    "Halfspace": "obstacles",
+    "Mesh": "obstacles",
     "export_html": "playback",
     "play": "playback",
     "FrameGoal": "goals",
@@ -119,6 +128,9 @@ if TYPE_CHECKING:  # what a type checker and an editor see
     from .sweep import Sweep, load_sweep  # noqa: F401
     from .manifest import Table  # noqa: F401
     from .problem import Problem, SolverSettings  # noqa: F401
+    from .constraints import Clearance  # noqa: F401
+    from .collision import Scene  # noqa: F401
+    from .obstacles import Box, Capsule, Cylinder, Halfspace, Mesh, Obstacle, Sphere  # noqa: F401
     from .playback import export_html, play  # noqa: F401
     from .goals import FrameGoal, Goal, StateGoal  # noqa: F401
     from .horizon import FreeHorizon  # noqa: F401
@@ -137,6 +149,15 @@ if TYPE_CHECKING:  # what a type checker and an editor see
 __all__ = [
     "BSplineBasis",
     "Bound",
+    "Box",
+    "Capsule",
+    "Clearance",
+    "Cylinder",
+    "Halfspace",
+    "Mesh",
+    "Obstacle",
+    "Scene",
+    "Sphere",
     "BoundReport",
     "Constraint",
     "ControlBasis",
