@@ -39,7 +39,7 @@ BASE = {
     "control": {"basis": "fourier", "harmonics": 3},
     "objective": {"control_effort": {"weight": 1.0, "weights": {"shoulder": 2.0}}, "torque_effort": 0.1},
     "solver": {"gamma": 0.5, "steps": 60, "max_iterations": 2, "integrator": "rk4", "refinements": 0,
-               "optimality_tolerance": 1e-6},
+               "optimality_tolerance": 1e-6, "penalty_step": 1000.0},
 }
 
 HOSTILE = [

@@ -198,3 +198,26 @@ def test_direction_is_finite_for_a_rank_deficient_jacobian():
     assert np.all(np.isfinite(d))
     np.testing.assert_allclose(J @ d, -e, atol=1e-12)  # consistent e: solved exactly, minimum norm
     np.testing.assert_allclose(d, -np.linalg.pinv(J) @ e, atol=1e-12)
+
+
+def test_a_step_asks_the_penalty_to_fall_by_at_most_penalty_step():
+    """With solver.penalty_step, far outside a bound the log row's right-hand side is capped at
+    log(penalty_step); near it (and on the goal's rows) the direction is the plain J^# e."""
+    PENALTY_STEP = 1000.0
+    problem = load_task(os.path.join(EXAMPLES, "pr_friction.yaml")).problem.with_settings(
+        steps=100, penalty_step=PENALTY_STEP)
+    planner = ImbalancedJacobianPlanner(problem)
+    lam = np.array(problem.initial)
+    lam[0] = 6.0
+    near = planner.end_point_map(lam, jacobian=True)
+    J, e = planner.jacobian(near), planner.error(near)
+    e[-1] = 2.0  # a penalty e^2 above its target: below the cap
+    np.testing.assert_allclose(planner.direction(J, e), -np.linalg.pinv(J) @ e, rtol=1e-9, atol=1e-12)
+    far = e.copy()
+    far[-1] = 20.0  # a penalty e^20 above its target, as a motion through an obstacle has
+    d = planner.direction(J, far)
+    capped = far.copy()
+    capped[-1] = np.log(PENALTY_STEP)
+    np.testing.assert_allclose(J @ d, -capped, atol=1e-8 * np.abs(capped).max())
+    uncapped = ImbalancedJacobianPlanner(problem.with_settings(penalty_step=None))
+    np.testing.assert_allclose(J @ uncapped.direction(J, far), -far, atol=1e-8 * np.abs(far).max())

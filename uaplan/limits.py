@@ -49,6 +49,8 @@ OPTIMALITY_TOLERANCE = (1e-12, 1e-1)
 WEIGHT = 1e6
 #: Sharpness beta of p(x, beta), the regularization weight rho and the step factors.
 BETA = 1e6
+#: Largest solver.penalty_step.
+PENALTY_STEP = 1e12
 REGULARIZATION = 1e6
 MAX_STEP = 1.0
 

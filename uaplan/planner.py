@@ -27,6 +27,12 @@ binds.  The changes, and why each is there:
   distance to a bound, so its linearization mispredicts by a factor e^(beta * step); its
   logarithm is nearly linear in that distance, and Gauss-Newton on it converges where the plain
   row crawls (a binding bound).
+* **A bounded ask (opt-in).**  With ``penalty_step`` set, the penalty row's right-hand side asks
+  one step for at most that factor less penalty.  A motion through obstacles can start 10^5
+  above the target: the linearized log row then asks the step to clear every collision at once,
+  the step search halves it to nothing and the iteration crawls (the ur5 among a table and a
+  crate: at step factors of 2e-4 after 73 iterations; with ``penalty_step: 1000``, converged in
+  23).  It is not the default: on RR-bar past a post it stalls where the whole ask converges.
 * **Row activation and light regularization.**  While x_pen(T) is below ``ROW_ACTIVATION`` P*
   the bound is far and its row would only constrain the step (with rho dx_reg it asks that
   integral of x^T x stay fixed, whatever rho is): it is left out.  Where it is used, the
@@ -192,7 +198,10 @@ class ImbalancedJacobianPlanner:
         free horizon and the unknowns ``z``, a direction that would take T (``z[s]``) out of its
         bounds at the largest step factor is recomputed with T ending on the bound
         (:func:`uaplan.horizon.project`)."""
-        rhs = -e[: J.shape[0]]
+        rhs = np.array(-e[: J.shape[0]], dtype=float)
+        cap = self.settings.penalty_step
+        if cap is not None and self._has_bounds and J.shape[0] == e.size:  # the penalty row is in J
+            rhs[-1] = max(rhs[-1], -math.log(cap))
         free = self.problem.free_horizon
         if free is None or z is None:
             return _least_squares(J, rhs)

@@ -51,6 +51,11 @@ class SolverSettings:
         max_step: Largest step factor the step control may grow to (1 = full Gauss-Newton step).
         penalty_target: The penalty row asks only for the penalty above
             ``penalty_target * tolerance`` (the smooth plus function never vanishes).
+        penalty_step: None (the default: the linearized log row asks for the whole way to the
+            target), or the largest factor by which one step asks the penalty to fall, in
+            (1, 1e12].  For motions that start deep in violation, through obstacles: 1000 lets
+            the ur5 among a table and a crate converge in 23 iterations where the whole ask
+            crawls (``examples/obstacles/ur5_table_crate.yaml``).
         integrator: Fixed-step scheme of the end-point map: ``rk4``, ``rk6`` or ``rk8``; a
             higher order needs fewer steps for the same accuracy.
         kernel: ``auto`` (the compiled kernel when it was built), ``python`` (the reference) or
@@ -81,6 +86,7 @@ class SolverSettings:
     regularization: float = 1e-6
     max_step: float = 1.0
     penalty_target: float = 0.5
+    penalty_step: float | None = None
     integrator: str = None  # type: ignore[assignment]
     kernel: str = None  # type: ignore[assignment]
     segments: int = None  # type: ignore[assignment]
@@ -107,6 +113,8 @@ class SolverSettings:
         for name, low, high in (("max_iterations", 1, limits.ITERATIONS), ("steps", 1, limits.STEPS),
                                 ("segments", 1, limits.SEGMENTS), ("refinements", 0, limits.REFINEMENTS)):
             validation.integer(name, getattr(self, name), low, high)
+        if self.penalty_step is not None:
+            validation.number("penalty_step", self.penalty_step, 1.0 + 1e-12, limits.PENALTY_STEP)
         if self.gamma > self.max_step:
             raise ProblemError.of("gamma", self.gamma, f"must not exceed max_step = {self.max_step}")
         if self.segments > self.steps:
