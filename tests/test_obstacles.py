@@ -313,3 +313,15 @@ def test_figures_and_animation_show_the_obstacles(planned, tmp_path):
     text = open(html, encoding="utf-8").read()
     commands = [base64.b64decode(c) for c in re.findall(r"base64,([A-Za-z0-9+/=]+)", text)]
     assert any(b"/uaplan/obstacles/post" in c and b"set_object" in c for c in commands)
+
+
+def test_every_obstacle_example_loads_and_is_listed():
+    folder = os.path.join(EXAMPLES, "obstacles")
+    listed = open(os.path.join(EXAMPLES, "README.md"), encoding="utf-8").read()
+    names = sorted(n for n in os.listdir(folder) if n.endswith((".yaml", ".py")))
+    assert "rr_post.yaml" in names and "ur5_table_crate.yaml" in names
+    for name in names:
+        assert f"`obstacles/{name}`" in listed, name
+        if name.endswith(".yaml"):
+            task = load_task(os.path.join(folder, name))
+            assert task.scene is not None and any(b.kind == "distance" for b in task.problem.bounds)

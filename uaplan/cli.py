@@ -314,6 +314,11 @@ def describe(task: Task) -> str:
         lines.append(f"horizon: {problem.free_horizon.describe()}, from {problem.initial_horizon:g} s (the basis "
                      f"scaled with it); basis: {problem.basis!r}; {problem.parameter_size} parameters and T")
     lines.append(f"goal: {problem.target.describe()}")
+    if task.scene is not None:
+        scene = task.scene
+        lines.append(f"collision geometry: {', '.join(scene.collision_links) or 'none'}")
+        for o in scene.obstacles:
+            lines.append(f"obstacle: {o!r}")
     if problem.bounds:
         for b in problem.bounds:
             for label, lower, upper in zip(b.labels, *b.limits):

@@ -74,8 +74,8 @@ def plot_bounds(problem: Problem, result, out_dir: str) -> str | None:
                     ax.axhline(limit, color="k", linestyle=":", linewidth=1.2)
                     limits_drawn.add(float(limit))
         ax.set_ylabel(name if shared else rows[0][1])
-        if shared:
-            ax.legend(fontsize=7, ncol=max(1, min(4, len(rows) // 6 + 1)))
+        if shared:  # beside the panel: a dozen pairs would hide their own lines
+            ax.legend(fontsize=7, ncol=max(1, len(rows) // 12 + 1), loc="upper left", bbox_to_anchor=(1.01, 1.0))
         ax.grid(alpha=0.3)
     axes[-1, 0].set_xlabel("t [s]")
     axes[0, 0].set_title("bounded quantities (limits dotted)")
