@@ -518,7 +518,8 @@ def track_command(args: argparse.Namespace) -> int:
 
             errors = [trial.terminal_error for trial in trials.closed_loop]
             median = trials.closed_loop[int(np.argsort(errors)[len(errors) // 2])]
-            print(f"animation written to {export_html(task.problem, result, task.urdf, args.html, median, scene=task.scene)} "
+            written = export_html(task.problem, result, task.urdf, args.html, median, scene=task.scene)
+            print(f"animation written to {written} "
                   f"(the plan and, in blue, the closed-loop trial of median terminal error "
                   f"{median.terminal_error:.3g})")
     return EXIT_SUCCESS

@@ -186,7 +186,8 @@ class Scene:
                     raise ModelError(f"a clearance bound between {shorten(other)} and itself", "distance[1]", second)
             pairs = [(i, j) for link in links for i in self.link_geometries(link) for j in self.link_geometries(other)]
         else:
-            raise ModelError(f"{shorten(second)} is neither an obstacle ({listing(list(self._obstacle_index)) or 'none'})"
+            known = listing(list(self._obstacle_index)) or "none"
+            raise ModelError(f"{shorten(second)} is neither an obstacle ({known})"
                              f" nor a link of {shown_path(self.urdf)} (links with collision geometry: "
                              f"{listing(self.collision_links) or 'none'}), nor all", "distance[1]", second)
         if not pairs:

@@ -316,7 +316,7 @@ def convex_hull(path: str, scale: Any = (1.0, 1.0, 1.0)):
 
     from .robot import captured_stderr
 
-    with captured_stderr() as printed:
+    with captured_stderr():
         try:
             mesh = coal.MeshLoader().load(path, np.asarray(scale, float))
         except Exception as e:

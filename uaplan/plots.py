@@ -59,9 +59,9 @@ def plot_bounds(problem: Problem, result, out_dir: str) -> str | None:
     tau = result.tau if any(b.needs_torque for b in problem.bounds) else None
     panels: dict[str, list] = {}  # panel name -> rows (values, label, lower, upper)
     for bound in problem.bounds:
-        rows = zip(np.asarray(bound.values(result.x, result.u, tau)).reshape(len(result.t), -1).T,
-                   bound.labels, *bound.limits)
-        for values, label, lower, upper in rows:
+        columns = zip(np.asarray(bound.values(result.x, result.u, tau)).reshape(len(result.t), -1).T,
+                      bound.labels, *bound.limits)
+        for values, label, lower, upper in columns:
             panels.setdefault(bound.panel or f"row:{len(panels)}", []).append((values, label, lower, upper))
     fig, axes = plt.subplots(len(panels), 1, figsize=(7, 2.6 * len(panels)), squeeze=False)
     for ax, (name, rows) in zip(axes[:, 0], panels.items()):
@@ -245,7 +245,8 @@ def plot_path(problem: Problem, result, out_dir: str, postures: int = POSTURES, 
     scene = scene_of(problem, scene)
     if scene is not None:
         # the robot's motion frames the picture (a half-space is clipped to it)
-        (x0, y0), (x1, y1) = points[..., [a, b]].reshape(-1, 2).min(axis=0), points[..., [a, b]].reshape(-1, 2).max(axis=0)
+        plane = points[..., [a, b]].reshape(-1, 2)
+        (x0, y0), (x1, y1) = plane.min(axis=0), plane.max(axis=0)
         pad = 0.15 * max(x1 - x0, y1 - y0, 1e-3)
         ax.set_xlim(x0 - pad, x1 + pad)
         ax.set_ylim(y0 - pad, y1 + pad)

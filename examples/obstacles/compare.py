@@ -13,8 +13,6 @@ import copy
 import os
 import time
 
-import numpy as np
-
 import uaplan
 from uaplan.task import read_yaml, task_from_mapping
 
