@@ -69,7 +69,8 @@ class Obstacle(ABC):
 
     def __init_subclass__(cls, **kwargs):
         super().__init_subclass__(**kwargs)
-        Obstacle._SHAPES[cls.shape] = cls
+        if cls.shape:  # (not a shared base such as _Axial)
+            Obstacle._SHAPES[cls.shape] = cls
 
     def _place(self, name: str, position: Any = (0.0, 0.0, 0.0), rpy: Any = (0.0, 0.0, 0.0)) -> None:
         if not isinstance(name, str) or not name or len(name) > limits.NAME_LENGTH or not name.isprintable() \
@@ -179,17 +180,28 @@ class Box(Obstacle):
         return {"size": self.size.tolist()}
 
 
-class Capsule(Obstacle):
-    """A capsule: the points within ``radius`` of a segment of ``length`` along the local z."""
+class _Axial(Obstacle):
+    """A solid of revolution about the local z: ``radius`` and the ``length`` of its straight part."""
 
-    shape = "capsule"
     keys = ("radius", "length")
+    #: Whether a length of 0 is a solid (a capsule's is a ball).
+    _zero_length = False
 
     def __init__(self, name: str, radius: float, length: float, position: Any = (0.0, 0.0, 0.0),
                  rpy: Any = (0.0, 0.0, 0.0)):
         self._place(name, position, rpy)
         self.radius = _number("radius", radius, 0.0, limits.WORLD_SIZE)
-        self.length = _number("length", length, 0.0, limits.WORLD_SIZE, open_low=False)
+        self.length = _number("length", length, 0.0, limits.WORLD_SIZE, open_low=not self._zero_length)
+
+    def _spec(self):
+        return {"radius": self.radius, "length": self.length}
+
+
+class Capsule(_Axial):
+    """A capsule: the points within ``radius`` of a segment of ``length`` along the local z."""
+
+    shape = "capsule"
+    _zero_length = True
 
     def _geometry(self):
         import coal
@@ -201,21 +213,11 @@ class Capsule(Obstacle):
         half = np.array([0.0, 0.0, 0.5 * self.length])
         return np.concatenate([ball + half, ball - half])
 
-    def _spec(self):
-        return {"radius": self.radius, "length": self.length}
 
-
-class Cylinder(Obstacle):
+class Cylinder(_Axial):
     """A solid cylinder of ``radius`` and ``length`` along its local z, centred at ``position``."""
 
     shape = "cylinder"
-    keys = ("radius", "length")
-
-    def __init__(self, name: str, radius: float, length: float, position: Any = (0.0, 0.0, 0.0),
-                 rpy: Any = (0.0, 0.0, 0.0)):
-        self._place(name, position, rpy)
-        self.radius = _number("radius", radius, 0.0, limits.WORLD_SIZE)
-        self.length = _number("length", length, 0.0, limits.WORLD_SIZE)
 
     def _geometry(self):
         import coal
@@ -227,9 +229,6 @@ class Cylinder(Obstacle):
         ring = np.stack([self.radius * np.cos(a), self.radius * np.sin(a), np.zeros_like(a)], axis=1)
         half = np.array([0.0, 0.0, 0.5 * self.length])
         return np.concatenate([ring + half, ring - half])
-
-    def _spec(self):
-        return {"radius": self.radius, "length": self.length}
 
 
 class Halfspace(Obstacle):
