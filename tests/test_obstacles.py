@@ -325,3 +325,12 @@ def test_every_obstacle_example_loads_and_is_listed():
         if name.endswith(".yaml"):
             task = load_task(os.path.join(folder, name))
             assert task.scene is not None and any(b.kind == "distance" for b in task.problem.bounds)
+
+
+def test_bounds_that_are_not_a_list_are_refused_beside_obstacles():
+    # (the scene is built when an entry names a distance: a bounds section that is no list
+    # reached that test first and raised TypeError, found by the fuzzer)
+    for value in (True, 3, "distance"):
+        with pytest.raises(TaskError) as error:
+            task_from_mapping(rr_post(bounds=value))
+        assert error.value.key == "bounds"

@@ -333,7 +333,8 @@ def task_from_mapping(data: Any, base_dir: str = ".", path: str | None = None,
     settings = _settings(data.get("solver"))
     obstacles = _obstacles(data.get("obstacles"), base_dir)
     scene = None
-    if obstacles or any(isinstance(item, Mapping) and "distance" in item for item in data.get("bounds") or []):
+    entries = data.get("bounds") if isinstance(data.get("bounds"), list) else []
+    if obstacles or any(isinstance(item, Mapping) and "distance" in item for item in entries):
         scene = _scene(robot, urdf, obstacles)
     bounds, origins = _bounds(robot, data.get("bounds"), scene)
     basis, initial = _control(robot, _required(data, "control", "control"), horizon)
