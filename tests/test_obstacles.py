@@ -334,3 +334,27 @@ def test_bounds_that_are_not_a_list_are_refused_beside_obstacles():
         with pytest.raises(TaskError) as error:
             task_from_mapping(rr_post(bounds=value))
         assert error.value.key == "bounds"
+
+
+@pytest.mark.parametrize("obstacle", SHAPES[:4] + [Halfspace("it", [0.0, 0.6, 0.8], -0.1)], ids=lambda o: o.shape)
+def test_drawn_triangles_lie_on_the_planned_surface(obstacle):
+    """The animation's mesh against the shape's closed form in its frame: every vertex is on the
+    surface (a half-space: on its plane or on the underside of the 0.01 m slab drawn for it)."""
+    vertices, faces = obstacle.triangles()
+    assert faces.max() < len(vertices) and len(faces) >= 12
+    spec = obstacle.spec()
+    for v in vertices:
+        if obstacle.shape == "sphere":
+            gap = np.linalg.norm(v) - spec["radius"]
+        elif obstacle.shape == "box":
+            gap = np.max(np.abs(v) / (0.5 * np.asarray(spec["size"]))) - 1.0
+        elif obstacle.shape == "capsule":
+            axis = np.array([0.0, 0.0, np.clip(v[2], -0.5 * spec["length"], 0.5 * spec["length"])])
+            gap = np.linalg.norm(v - axis) - spec["radius"]
+        elif obstacle.shape == "cylinder":
+            radial, along = np.linalg.norm(v[:2]) - spec["radius"], abs(v[2]) - 0.5 * spec["length"]
+            gap = max(radial, along)  # (0 on the surface, negative inside)
+        else:
+            height = np.asarray(spec["normal"]) @ v - spec["offset"]
+            gap = min(abs(height), abs(height + 0.01))
+        assert abs(gap) < 1e-9, (obstacle.shape, v, gap)

@@ -104,6 +104,18 @@ class Obstacle(ABC):
     def _spec(self) -> dict[str, Any]:
         """The shape's own keys for :meth:`spec`."""
 
+    def triangles(self) -> tuple[np.ndarray, np.ndarray]:
+        """A triangle mesh of the obstacle in its own frame, for the animations: (vertices
+        (V, 3), faces (F, 3))."""
+        mesh = self._mesh()
+        return np.asarray(mesh.vertices, dtype=float), np.asarray(mesh.faces, dtype=np.uint32)
+
+    def _mesh(self):
+        """A trimesh of the shape in its frame (by default the hull of its outline)."""
+        import trimesh
+
+        return trimesh.Trimesh(self._local_outline(), process=False).convex_hull
+
     def outline(self) -> np.ndarray:
         """Points of the obstacle's surface in the world (K, 3), for the figures."""
         return self._local_outline() @ self.rotation.T + self.position
@@ -149,6 +161,11 @@ class Sphere(Obstacle):
 
         return coal.Sphere(self.radius)
 
+    def _mesh(self):
+        import trimesh
+
+        return trimesh.creation.icosphere(subdivisions=3, radius=self.radius)
+
     def _local_outline(self):
         return _sphere_points(self.radius)
 
@@ -171,6 +188,11 @@ class Box(Obstacle):
         import coal
 
         return coal.Box(*self.size)
+
+    def _mesh(self):
+        import trimesh
+
+        return trimesh.creation.box(extents=self.size)
 
     def _local_outline(self):
         corners = np.array([[i, j, k] for i in (-1, 1) for j in (-1, 1) for k in (-1, 1)], dtype=float)
@@ -208,6 +230,11 @@ class Capsule(_Axial):
 
         return coal.Capsule(self.radius, self.length)
 
+    def _mesh(self):
+        import trimesh
+
+        return trimesh.creation.capsule(height=self.length, radius=self.radius)
+
     def _local_outline(self):
         ball = _sphere_points(self.radius)
         half = np.array([0.0, 0.0, 0.5 * self.length])
@@ -223,6 +250,11 @@ class Cylinder(_Axial):
         import coal
 
         return coal.Cylinder(self.radius, self.length)
+
+    def _mesh(self):
+        import trimesh
+
+        return trimesh.creation.cylinder(radius=self.radius, height=self.length)
 
     def _local_outline(self):
         a = np.linspace(0.0, 2 * np.pi, 48, endpoint=False)
@@ -256,6 +288,24 @@ class Halfspace(Obstacle):
         import coal
 
         return coal.Halfspace(np.array(self.normal), self.offset)
+
+    #: Edge length and thickness of the slab an animation draws for a half-space [m].
+    SLAB = (4.0, 0.01)
+
+    def _mesh(self):
+        # a thin slab under the boundary plane (a half-space's frame is the world's)
+        import trimesh
+
+        side, thickness = self.SLAB
+        slab = trimesh.creation.box(extents=[side, side, thickness])
+        n = self.normal
+        e1 = np.cross(n, [1.0, 0.0, 0.0] if abs(n[0]) < 0.9 else [0.0, 1.0, 0.0])
+        e1 /= np.linalg.norm(e1)
+        frame = np.eye(4)
+        frame[:3, :3] = np.column_stack([e1, np.cross(n, e1), n])
+        frame[:3, 3] = (self.offset - 0.5 * thickness) * n
+        slab.apply_transform(frame)
+        return slab
 
     def _local_outline(self):
         # a square of the boundary plane around its point nearest the origin

@@ -182,40 +182,6 @@ def _frame_camera(viewer, problem: Problem, result) -> Camera:
 #: The colour of the obstacles (RGB) and their opacity.
 OBSTACLE_COLOR = 0x8C8C8C
 OBSTACLE_OPACITY = 0.6
-#: Edge length of the square drawn for a half-space [m] (its solid side: a thin slab below).
-HALFSPACE_SIDE = 4.0
-
-
-def _obstacle_object(obstacle):
-    """(meshcat geometry, 4x4 transform in the world) of an obstacle."""
-    import meshcat.geometry as g
-    import trimesh
-
-    spec = obstacle.spec()
-    shape = spec["shape"]
-    if shape == "halfspace":  # a thin slab whose top face is the boundary plane
-        n = np.asarray(spec["normal"])
-        z = np.array([0.0, 0.0, 1.0])
-        axis = np.cross(z, n)
-        angle = float(np.arctan2(np.linalg.norm(axis), z @ n))
-        R = pin.AngleAxis(angle, axis / np.linalg.norm(axis)).matrix() if np.linalg.norm(axis) > 1e-12 else \
-            (np.eye(3) if n[2] > 0 else np.diag([1.0, -1.0, -1.0]))
-        thickness = 0.01
-        transform = pin.SE3(R, spec["offset"] * n - 0.5 * thickness * n).homogeneous
-        return g.Box([HALFSPACE_SIDE, HALFSPACE_SIDE, thickness]), transform
-    transform = pin.SE3(obstacle.rotation, np.asarray(obstacle.position)).homogeneous
-    if shape == "sphere":
-        return g.Sphere(spec["radius"]), transform
-    if shape == "box":
-        return g.Box(spec["size"]), transform
-    if shape == "cylinder":  # meshcat's cylinder is along its y axis, coal's along z
-        turn = pin.SE3(pin.rpy.rpyToMatrix(np.pi / 2, 0.0, 0.0), np.zeros(3)).homogeneous
-        return g.Cylinder(spec["length"], spec["radius"]), transform @ turn
-    if shape == "capsule":
-        mesh = trimesh.creation.capsule(height=spec["length"], radius=spec["radius"])
-    else:  # a mesh: drawn as the convex hull that is planned around
-        mesh = trimesh.Trimesh(obstacle._local_outline(), process=False).convex_hull
-    return g.TriangularMeshGeometry(np.asarray(mesh.vertices), np.asarray(mesh.faces, dtype=np.uint32)), transform
 
 
 def _show_obstacles(viewer, scene) -> None:
@@ -226,10 +192,10 @@ def _show_obstacles(viewer, scene) -> None:
 
     material = g.MeshLambertMaterial(color=OBSTACLE_COLOR, opacity=OBSTACLE_OPACITY, transparent=True)
     for obstacle in scene.obstacles:
-        geometry, transform = _obstacle_object(obstacle)
+        vertices, faces = obstacle.triangles()
         node = viewer[f"{SCENE}/obstacles/{obstacle.name}"]
-        node.set_object(geometry, material)
-        node.set_transform(transform)
+        node.set_object(g.TriangularMeshGeometry(vertices, faces), material)
+        node.set_transform(pin.SE3(obstacle.rotation, np.array(obstacle.position)).homogeneous)
 
 
 def _configurations(problem: Problem, result) -> tuple[np.ndarray, list[np.ndarray]]:
