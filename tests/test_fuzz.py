@@ -114,7 +114,12 @@ FREE_PATHS = [p for p in paths(FREE) if p and p[0] in ("horizon", "objective", "
 @settings(max_examples=60, derandomize=True, deadline=None, suppress_health_check=list(HealthCheck))
 @given(path=st.sampled_from(FREE_PATHS), value=st.sampled_from(HOSTILE))
 def test_mutated_free_horizon_task_files(tmp_path_factory, capsys, path, value):
-    data = mutate(path, value, FREE)
+    solve_checked(tmp_path_factory, capsys, mutate(path, value, FREE))
+
+
+def solve_checked(tmp_path_factory, capsys, data):
+    """``uaplan solve`` on the task ``data``: a clean exit, and a result written exactly when it
+    planned (exit 0 or 1)."""
     argv = ["solve", "{task}", "-o", "{dir}/r.npz", "--quiet"]
     code, before, after = run_cli(capsys, tmp_path_factory.mktemp("fuzz"), yaml.safe_dump(data), argv, limit=60.0)
     if code in (0, 1):
@@ -147,11 +152,7 @@ OBSTACLE_PATHS = [p for p in paths(OBSTACLES) if p and (p[0] == "obstacles" or p
 @settings(max_examples=30, derandomize=True, deadline=None, suppress_health_check=list(HealthCheck))
 @given(path=st.sampled_from(OBSTACLE_PATHS), value=st.sampled_from(HOSTILE))
 def test_mutated_obstacles(tmp_path_factory, capsys, path, value):
-    data = mutate(path, value, OBSTACLES)
-    argv = ["solve", "{task}", "-o", "{dir}/r.npz", "--quiet"]
-    code, before, after = run_cli(capsys, tmp_path_factory.mktemp("fuzz"), yaml.safe_dump(data), argv, limit=60.0)
-    if code in (0, 1):
-        assert after == sorted(before + ["r.npz"])
+    solve_checked(tmp_path_factory, capsys, mutate(path, value, OBSTACLES))
 
 
 #: BASE without its discretization keys: the automatic grid (uaplan/discretization.py), whose
