@@ -358,3 +358,25 @@ def test_drawn_triangles_lie_on_the_planned_surface(obstacle):
             height = np.asarray(spec["normal"]) @ v - spec["offset"]
             gap = min(abs(height), abs(height + 0.01))
         assert abs(gap) < 1e-9, (obstacle.shape, v, gap)
+
+
+def test_penalty_gradient_of_a_clearance_matches_finite_differences():
+    """The penalty asks a clearance for its values and Jacobians in one call (one coal distance
+    per pair and stage): that call against the two separate ones, and the penalty's gradient
+    against finite differences of its value."""
+    from uaplan.penalty import Penalty
+
+    robot = rr_robot()
+    clearance = Clearance(Scene(robot, RR, [Sphere("ball", 0.08, [0.3, 0.02, 0.0])]), ["all", "ball"], 0.02)
+    x = np.array([0.05, 0.3, 0.1, -0.2])
+    z, (dx, du, dtau) = clearance.values_and_jacobians(x, np.zeros(1))
+    np.testing.assert_array_equal(z, clearance.values(x))
+    np.testing.assert_array_equal(dx, clearance.jacobians(x, np.zeros(1))[0])
+    penalty = Penalty([clearance], 100.0, 4, 1)
+    value, gx, gu = penalty.value_and_gradient(x, np.zeros(1))
+    assert value == pytest.approx(penalty.value(x, np.zeros(1)), rel=1e-12) and value > 0.01
+    h = 1e-7
+    numeric = [(penalty.value(x + h * e, np.zeros(1)) - penalty.value(x - h * e, np.zeros(1))) / (2 * h)
+               for e in np.eye(4)]
+    np.testing.assert_allclose(gx, numeric, rtol=1e-5, atol=1e-7)
+    assert not np.any(gu)

@@ -80,6 +80,12 @@ class Constraint(ABC):
 
         The penalty chains dz/dtau through tau(x, u); it is None when z does not use tau."""
 
+    def values_and_jacobians(self, x: np.ndarray, u: np.ndarray | None, tau: np.ndarray | None = None):
+        """(z (size,), (dz/dx, dz/du, dz/dtau or None)) at one state: what the penalty's gradient
+        needs at each stage.  A member whose values and Jacobians share their work (a distance
+        and its witness points) computes both at once."""
+        return self.values(x, u, tau), self.jacobians(x, u, tau)
+
     def check(self, state_dim: int, control_dim: int) -> str | None:
         """Why this member cannot be used on a problem of these dimensions, or None."""
         return None
@@ -310,12 +316,15 @@ class Clearance(Constraint):
         return out.reshape(*x.shape[:-1], self.size)
 
     def jacobians(self, x, u=None, tau=None):
+        return self.values_and_jacobians(x, u, tau)[1]
+
+    def values_and_jacobians(self, x, u=None, tau=None):
         x = np.asarray(x, float)
         robot = self.scene.robot
-        _, jac = self._data.distances_and_jacobians(robot.split(x)[0], self.pairs)
+        d, jac = self._data.distances_and_jacobians(robot.split(x)[0], self.pairs)
         dx = np.zeros((self.size, x.shape[-1]))
         dx[:, robot.pos_in_x] = jac  # d/dtheta: the tangent of a continuous joint is its unwrapped angle
-        return dx, np.zeros((self.size, 0 if u is None else np.shape(u)[-1])), None
+        return d, (dx, np.zeros((self.size, 0 if u is None else np.shape(u)[-1])), None)
 
     def check(self, state_dim: int, control_dim: int) -> str | None:
         if self.scene.robot.state_dim != state_dim:

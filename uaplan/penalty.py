@@ -80,13 +80,16 @@ class Penalty:
     def __bool__(self) -> bool:
         return bool(self.constraints)
 
-    def quantities(self, x: np.ndarray, u: np.ndarray | None = None, tau: np.ndarray | None = None) -> np.ndarray:
-        """z of every row at one state x, control u and torque tau (rows,)."""
+    def quantities(self, x: np.ndarray, u: np.ndarray | None = None, tau: np.ndarray | None = None,
+                   general: bool = True) -> np.ndarray:
+        """z of every row at one state x, control u and torque tau (rows,); with ``general``
+        False only the box bounds' rows are filled."""
         z = np.empty(self.rows)
         for source, rows, index in self._groups:
             z[rows] = np.asarray((x, u, tau)[source])[index]
-        for part, c in self._general:
-            z[part] = c.values(x, u, tau)
+        if general:
+            for part, c in self._general:
+                z[part] = c.values(x, u, tau)
         return z
 
     def value(self, x: np.ndarray, u: np.ndarray | None = None, tau: np.ndarray | None = None) -> float:
@@ -103,15 +106,18 @@ class Penalty:
             ``(value, d/dx (2n,), d/du (m,))``; tau's Jacobians are needed only where a
             constraint uses the torques.
         """
-        z = self.quantities(x, u, tau)
+        z = self.quantities(x, u, tau, general=False)
+        jacobians = []
+        for rows, c in self._general:  # values and Jacobians in one call: a distance's share their work
+            z[rows], jacobian = c.values_and_jacobians(x, u, tau)
+            jacobians.append(jacobian)
         up, dup = smooth_plus(z - self.upper, self.beta)
         lo, dlo = smooth_plus(self.lower - z, self.beta)
         dz = dup - dlo
         gx = dz @ self._to_x
         gu = dz @ self._to_u
         dtau = dz @ self._to_tau if self.needs_torque else None
-        for rows, c in self._general:
-            jx, ju, jtau = c.jacobians(x, u, tau)
+        for (rows, c), (jx, ju, jtau) in zip(self._general, jacobians):
             gx = gx + dz[rows] @ jx
             gu = gu + dz[rows] @ ju
             if jtau is not None:
