@@ -36,8 +36,9 @@ GJK_TOLERANCE = 1e-10
 EPA_TOLERANCES = (1e-8, 1e-5)
 
 
-def _package_dirs() -> list[str]:
-    """Where ``package://`` meshes are looked for: example-robot-data's share directory."""
+def package_dirs() -> list[str]:
+    """Where ``package://`` meshes are looked for: example-robot-data's share directory (its
+    meshes are package://example-robot-data/robots/...)."""
     try:
         import example_robot_data
 
@@ -53,7 +54,7 @@ def robot_geometry(robot: Robot, urdf: str) -> "pin.GeometryModel":
     with captured_stderr() as printed:
         try:
             geometry = pin.buildGeomFromUrdf(robot.model, path, pin.GeometryType.COLLISION,
-                                             package_dirs=_package_dirs())
+                                             package_dirs=package_dirs())
         except Exception as e:
             detail = "; ".join(printed[:2]) or str(e)
             raise ModelError(f"collision geometry of {shown_path(urdf)} could not be loaded: {shorten(detail)}") \

@@ -16,7 +16,7 @@ from typing import Any, NamedTuple
 import numpy as np
 import pinocchio as pin
 
-from .collision import scene_of
+from .collision import package_dirs, scene_of
 from .errors import ModelError, shorten, shorten_text, shown_path
 from .outputs import check_output_file, write_text_atomically
 from .problem import Problem
@@ -44,18 +44,9 @@ def geometry_models(urdf: str):
     mesh found and readable, or ModelError naming what is missing.  The command line calls it
     before planning, so that a missing mesh is refused before any file is written."""
     path = resolve_urdf(urdf)
-    package_dirs = []
-    try:
-        import example_robot_data
-
-        # meshes are package://example-robot-data/robots/...: the package root is share/
-        robots = example_robot_data.getModelPath("")
-        package_dirs.append(os.path.dirname(os.path.dirname(os.path.normpath(robots))))
-    except Exception:
-        pass
     with captured_stderr() as printed:
         try:
-            _, collision_model, visual_model = pin.buildModelsFromUrdf(path, package_dirs=package_dirs)
+            _, collision_model, visual_model = pin.buildModelsFromUrdf(path, package_dirs=package_dirs())
         except Exception as e:
             detail = shorten_text("; ".join(printed[:2]) or str(e))
             raise ModelError(f"visual geometry of {shown_path(urdf)} could not be loaded: {detail}") from e
