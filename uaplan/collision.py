@@ -288,6 +288,7 @@ class SceneData:
         model, owner = self.scene.robot.model, self.scene.owner
         d = np.empty(len(pairs))
         jac = np.zeros((len(pairs), model.nv))
+        joint_jacobians: dict[int, np.ndarray] = {}  # a link's joint serves all its pairs
         for row, (i, j) in enumerate(pairs):
             d[row] = self._distance(i, j)
             n0, n1, n2 = self.result.normal
@@ -296,7 +297,10 @@ class SceneData:
                 joint = owner[geometry][1]
                 if joint == 0:
                     continue
-                J = pin.getJointJacobian(model, self.data, joint, pin.ReferenceFrame.LOCAL_WORLD_ALIGNED)
+                J = joint_jacobians.get(joint)
+                if J is None:
+                    J = joint_jacobians[joint] = pin.getJointJacobian(model, self.data, joint,
+                                                                      pin.ReferenceFrame.LOCAL_WORLD_ALIGNED)
                 l0, l1, l2 = point - self.data.oMi[joint].translation
                 # the point's velocity: v + omega x lever; n . (omega x lever) = (lever x n) . omega
                 row_n = np.array([n0, n1, n2, l1 * n2 - l2 * n1, l2 * n0 - l0 * n2, l0 * n1 - l1 * n0])
