@@ -87,6 +87,57 @@ def test_distances_agree_with_pinocchio_compute_distances():
         np.testing.assert_allclose(clearance.values(x), expected, atol=1e-6)
 
 
+def test_distances_agree_with_coal_called_pair_by_pair():
+    """The scene's one computeDistances call per state against coal.distance per pair, from the
+    placements Pinocchio gives, in and out of penetration, with a fresh GJK start each time."""
+    import coal
+
+    robot = rr_robot()
+    obstacles = [Cylinder("post", 0.05, 0.2, [0.05, 0.3, 0.0]), Box("crate", [0.2, 0.1, 0.2], [0.5, -0.1, 0], [0, 0, 0.4]),
+                 Sphere("ball", 0.08, [-0.3, 0.4, 0.0])]
+    scene = Scene(robot, RR, obstacles)
+    clearance = Clearance(scene, ["all", "all"])
+    data, geometry = robot.model.createData(), pin.GeometryData(scene.geometry)
+    request = coal.DistanceRequest()
+    request.gjk_tolerance, request.epa_tolerance = 1e-10, 1e-8
+    rng = np.random.default_rng(5)
+    inside = 0
+    for _ in range(40):
+        x = np.concatenate([rng.uniform(-np.pi, np.pi, 1), [0], rng.uniform(-np.pi, np.pi, 1), [0]])
+        pin.updateGeometryPlacements(robot.model, data, scene.geometry, geometry, robot.configuration(robot.split(x)[0]))
+        expected = []
+        for i, j in clearance.pairs:
+            a, b = geometry.oMg[i], geometry.oMg[j]
+            expected.append(coal.distance(scene.geometry.geometryObjects[i].geometry,
+                                          coal.Transform3s(a.rotation, a.translation),
+                                          scene.geometry.geometryObjects[j].geometry,
+                                          coal.Transform3s(b.rotation, b.translation), request, coal.DistanceResult()))
+        np.testing.assert_allclose(clearance.values(x), expected, rtol=0, atol=1e-9)
+        inside += int(np.sum(np.array(expected) < 0))
+    assert inside >= 5  # penetrations among them
+
+
+def test_a_pair_whose_penetration_coal_gives_up_on_is_measured_again(monkeypatch):
+    """coal's -DBL_MAX (EPA gave up) for one pair: that pair is measured again at the looser EPA
+    tolerance, the others are kept, and the gradient uses the new witness points."""
+    import uaplan.collision as collision
+
+    robot = rr_robot()
+    clearance = Clearance(Scene(robot, RR, [Cylinder("post", 0.05, 0.2, [0.05, 0.3, 0.0])]), ["all", "post"])
+    x = np.array([1.28, 0.0, 0.0, 0.0])  # the upper arm through the post
+    d0, J0 = clearance.values_and_jacobians(x)[0], clearance.jacobians(x)[0]
+    assert d0.min() < -0.01
+    real = pin.computeDistances
+
+    def failing(geometry, data):
+        real(geometry, data)
+        data.distanceResults[0].min_distance = -np.finfo(float).max
+
+    monkeypatch.setattr(collision.pin, "computeDistances", failing)
+    np.testing.assert_allclose(clearance.values(x), d0, atol=1e-5)
+    np.testing.assert_allclose(clearance.jacobians(x)[0], J0, atol=1e-4)
+
+
 # --- gradients against finite differences --------------------------------------------------
 SHAPES = [
     Sphere("it", 0.1, [0.35, 0.25, 0.05]),
