@@ -39,7 +39,7 @@ BASE = {
     "control": {"basis": "fourier", "harmonics": 3},
     "objective": {"control_effort": {"weight": 1.0, "weights": {"shoulder": 2.0}}, "torque_effort": 0.1},
     "solver": {"gamma": 0.5, "steps": 60, "max_iterations": 2, "integrator": "rk4", "refinements": 0,
-               "optimality_tolerance": 1e-6, "penalty_step": 1000.0},
+               "optimality_tolerance": 1e-6, "penalty_step": 1000.0, "grow_obstacles": 2},
 }
 
 HOSTILE = [
@@ -146,7 +146,8 @@ OBSTACLES = {**BASE, "obstacles": [
     "bounds": BASE["bounds"] + [{"distance": ["all", "post"], "lower": 0.02}, {"distance": ["link2", "all"]},
                                 {"distance": ["link1", "link2"], "lower": -0.1}]}
 OBSTACLE_PATHS = [p for p in paths(OBSTACLES) if p and (p[0] == "obstacles" or p[:2] in (("bounds", 1), ("bounds", 2),
-                                                                                          ("bounds", 3)))]
+                                                                                          ("bounds", 3))
+                                                         or p == ("solver", "grow_obstacles"))]
 
 
 @settings(max_examples=30, derandomize=True, deadline=None, suppress_health_check=list(HealthCheck))

@@ -76,6 +76,7 @@ _HOMES = {
     "plot_result": "plots",
     "PlanResult": "result",
     "SavedResult": "result",
+    "StageReport": "result",
     "Status": "result",
     "load_result": "result",
     "Joint": "robot",
@@ -137,7 +138,7 @@ if TYPE_CHECKING:  # what a type checker and an editor see
     from .objective import Objective  # noqa: F401
     from .penalty import Penalty, smooth_plus  # noqa: F401
     from .plots import plot_result  # noqa: F401
-    from .result import PlanResult, SavedResult, Status, load_result  # noqa: F401
+    from .result import PlanResult, SavedResult, StageReport, Status, load_result  # noqa: F401
     from .robot import Joint, Robot  # noqa: F401
     from .task import Task, load_task, task_from_mapping  # noqa: F401
     from .verification import BoundReport, Verification, verify  # noqa: F401
@@ -189,6 +190,7 @@ __all__ = [
     "Robot",
     "RunningCost",
     "SavedResult",
+    "StageReport",
     "SolverSettings",
     "StateBound",
     "StateGoal",

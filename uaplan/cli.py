@@ -201,10 +201,13 @@ class Progress:
         stream: Where to write (default standard output).
         restarts: The initial guesses the run may try, for "initial guess k of K".
         free_horizon: Whether the horizon is free (each line then shows the iterate's T).
+        stages: ``solver.grow_obstacles``, for "stage k of N" (:mod:`uaplan.obstacle_growth`).
     """
 
-    def __init__(self, stream=None, restarts: int = 1, free_horizon: bool = False):
+    def __init__(self, stream=None, restarts: int = 1, free_horizon: bool = False, stages: int = 0):
         self.stream = stream or sys.stdout
+        self.stages = stages
+        self._stage = 0
         self.free_horizon = free_horizon
         self.live = hasattr(self.stream, "isatty") and self.stream.isatty()
         self.restarts = restarts
@@ -216,7 +219,12 @@ class Progress:
     def __call__(self, it: Iteration) -> None:
         if it.attempt != self._attempt:
             self._note(f"initial guess {it.attempt} of {self.restarts} (the previous one gave no verified plan)")
-            self._attempt, self._refinement, self._phase = it.attempt, 0, None
+            self._attempt, self._refinement, self._phase, self._stage = it.attempt, 0, None, 0
+        if it.stage != self._stage:
+            from .obstacle_growth import stage_label
+
+            self._note(f"obstacle growth: stage {it.stage} of {self.stages}, {stage_label(it.stage, self.stages)}")
+            self._stage, self._refinement, self._phase, self._steps = it.stage, it.refinement, None, None
         elif it.refinement != self._refinement:
             self._note(f"the plan missed the dense re-simulation: grid refined to {it.steps} steps")
             self._refinement = it.refinement
@@ -400,7 +408,8 @@ def solve_command(args: argparse.Namespace) -> int:
     if not args.quiet:
         print(describe(task), flush=True)
         print(f"kernel: {kernel()}", flush=True)
-        progress = Progress(restarts=args.restarts, free_horizon=problem.free_horizon is not None)
+        progress = Progress(restarts=args.restarts, free_horizon=problem.free_horizon is not None,
+                            stages=problem.settings.grow_obstacles)
     result = plan(problem, callback=progress, restarts=args.restarts, seed=args.seed)
     if progress is not None:
         progress.close()

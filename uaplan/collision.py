@@ -128,6 +128,11 @@ class Scene:
     def __reduce__(self):
         return type(self), (self.robot, self.urdf, self.obstacles)
 
+    def scaled(self, factor: float) -> "Scene":
+        """The scene with every obstacle shrunk by ``factor`` about its centre
+        (:meth:`Obstacle.scaled`)."""
+        return Scene(self.robot, self.urdf, [o.scaled(factor) for o in self.obstacles])
+
     def __repr__(self) -> str:
         return f"Scene({self.urdf!r}, obstacles=[{', '.join(o.name for o in self.obstacles)}])"
 
@@ -252,7 +257,7 @@ class SceneData:
         self._shapes = [g.geometry for g in scene.geometry.geometryObjects]
         self._names = [g.name for g in scene.geometry.geometryObjects]
         self._coal = coal
-        self._models: dict[tuple[tuple[int, int], ...], tuple[Any, Any]] = {}
+        self._models: dict[tuple[tuple[int, int], ...], tuple[Any, Any, list[Any]]] = {}
 
     def _model(self, pairs: Sequence[tuple[int, int]]):
         """(GeometryModel, GeometryData, its distance results) whose collision pairs are
@@ -301,7 +306,7 @@ class SceneData:
             return d, references
         results = list(references)
         for row in np.flatnonzero(~(np.abs(d) < 1e300)):
-            d[row], results[row] = self._retry(data, *pairs[row])
+            d[row], results[row] = self._retry(data, *pairs[int(row)])
         return d, results
 
     def _retry(self, data, i: int, j: int):

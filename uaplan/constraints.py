@@ -299,6 +299,11 @@ class Clearance(Constraint):
     def __reduce__(self):
         return type(self), (self.scene, list(self.names), self.lower)
 
+    def scaled(self, factor: float) -> "Clearance":
+        """The same bound against the obstacles shrunk by ``factor`` in (0, 1] about their
+        centres (:meth:`Scene.scaled`; the same pairs): a stage of :mod:`uaplan.obstacle_growth`."""
+        return Clearance(self.scene.scaled(factor), list(self.names), self.lower)
+
     def __repr__(self):
         return f"Clearance({self.scene!r}, distance={list(self.names)}, lower={self.lower})"
 

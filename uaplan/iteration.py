@@ -29,6 +29,8 @@ class Iteration(NamedTuple):
         optimality: The objective's relative projected gradient, in the ``optimization`` phase
             (:mod:`uaplan.optimality`; NaN before it).
         horizon: The horizon T of this iterate [s] (a free horizon's changes).
+        stage: The obstacle-growth stage (``solver.grow_obstacles``, :mod:`uaplan.obstacle_growth`):
+            0 without the obstacles, N at their full size; 0 where the obstacles do not grow.
 
     The callback that receives it can end the run: returning True or raising ``StopIteration``
     stops the planner with status ``STOPPED`` (the result holds the last iterate, re-simulated).
@@ -49,3 +51,4 @@ class Iteration(NamedTuple):
     cost: float = math.nan
     optimality: float = math.nan
     horizon: float = math.nan
+    stage: int = 0

@@ -51,6 +51,8 @@ WEIGHT = 1e6
 BETA = 1e6
 #: Largest solver.penalty_step.
 PENALTY_STEP = 1e12
+#: Stages of solver.grow_obstacles (each one plan).
+OBSTACLE_STAGES = 20
 REGULARIZATION = 1e6
 MAX_STEP = 1.0
 

@@ -116,6 +116,21 @@ class Obstacle(ABC):
 
         return trimesh.Trimesh(self._local_outline(), process=False).convex_hull
 
+    def scaled(self, factor: float) -> "Obstacle":
+        """The obstacle shrunk by ``factor`` in (0, 1] about its centre, which lies inside it:
+        a convex solid inside this one, that grows into it as the factor goes to 1
+        (:mod:`uaplan.obstacle_growth`).  A half-space has no size and is itself."""
+        factor = _number("factor", factor, 0.0, 1.0)
+        spec = self.spec()
+        spec.pop("shape")
+        return type(self)(**self._scaled_keys(spec, factor))
+
+    def _scaled_keys(self, spec: dict[str, Any], factor: float) -> dict[str, Any]:
+        """The constructor's keywords of the obstacle scaled by ``factor`` (its size keys times it)."""
+        for key in self.keys:
+            spec[key] = (np.asarray(spec[key], float) * factor).tolist()
+        return spec
+
     def outline(self) -> np.ndarray:
         """Points of the obstacle's surface in the world (K, 3), for the figures."""
         return self._local_outline() @ self.rotation.T + self.position
@@ -322,6 +337,10 @@ class Halfspace(Obstacle):
     def spec(self):
         return {"name": self.name, "shape": self.shape, **self._spec()}
 
+    def scaled(self, factor: float) -> "Halfspace":
+        _number("factor", factor, 0.0, 1.0)
+        return self
+
     def __reduce__(self):
         return type(self), (self.name, self.normal.tolist(), self.offset)
 
@@ -357,6 +376,14 @@ class Mesh(Obstacle):
 
     def _spec(self):
         return {"file": self.file, "scale": self.scale.tolist()}
+
+    def _scaled_keys(self, spec, factor):
+        # about the mean of the hull's vertices (inside the hull), not the file's origin, which
+        # may lie outside it
+        centre = self._local_outline().mean(axis=0)
+        spec["scale"] = (self.scale * factor).tolist()
+        spec["position"] = (self.position + self.rotation @ centre * (1.0 - factor)).tolist()
+        return spec
 
 
 def convex_hull(path: str, scale: Any = (1.0, 1.0, 1.0)):

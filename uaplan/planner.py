@@ -76,7 +76,7 @@ from .problem import OBJECTIVE, REGULARIZER, Problem
 from .result import PlanResult, Status
 from .shooting import ShootingEvaluation, ShootingMap
 from .step_search import StepSearch, StepState
-from .verification import verify
+from .verification import not_resimulated, verify
 
 #: The penalty row enters J once the penalty exceeds this fraction of its target P*.
 ROW_ACTIVATION = 1e-2
@@ -98,10 +98,15 @@ class ImbalancedJacobianPlanner:
     Args:
         problem: The motion planning problem.
         callback: Called with an :class:`Iteration` after lambda0 and every iteration.
+        resimulate: Whether the plan is re-simulated densely and measured
+            (:func:`~uaplan.verification.verify`); without, a converged plan is UNVERIFIED and
+            its report empty (:func:`~uaplan.verification.not_resimulated`).
     """
 
-    def __init__(self, problem: Problem, callback: Callable[[Iteration], object] | None = None):
+    def __init__(self, problem: Problem, callback: Callable[[Iteration], object] | None = None,
+                 resimulate: bool = True):
         self.problem = problem
+        self.resimulate = resimulate
         self.settings = problem.settings
         self.callback = callback
         #: The paper's end-point map (single shooting) and, with ``settings.segments`` > 1, the
@@ -311,7 +316,8 @@ class ImbalancedJacobianPlanner:
         lam, horizon = problem.split_plan(lam)
         planned = problem.at_horizon(horizon)  # (itself for a fixed horizon)
         return PlanResult.build(planned, lam, evaluation.trajectory, status, norms, steps, elapsed,
-                                verify(planned, lam), costs, measure)
+                                verify(planned, lam) if self.resimulate else not_resimulated(planned), costs,
+                                measure)
 
     def _report(self, iteration: int, norm: float, evaluation: ShootingEvaluation, alpha: float, trials: int,
                 phase: str, restart: bool = False, optimality: float = math.nan) -> bool:

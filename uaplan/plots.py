@@ -186,7 +186,19 @@ def plot_convergence(problem: Problem, result, out_dir: str) -> str:
     with_cost = bool(costs.size) and bool(np.any(np.isfinite(costs)))
     fig, ax = plt.subplots(figsize=(7, 3.5))
     norms = np.asarray(result.error_norms)
-    ax.semilogy(np.arange(norms.size), norms, marker=".", color="C0")
+    # obstacle-growth stages before the plan (solver.grow_obstacles), each from where the last ended
+    offset = 0
+    stages = getattr(result, "stages", ())
+    for k, stage in enumerate(stages):
+        history = np.asarray(stage.error_norms, dtype=float)
+        ax.semilogy(offset + np.arange(history.size), history, marker=".", color=plt.cm.Greys(0.35 + 0.4 * k / len(stages)),
+                    label="obstacles growing, stage by stage" if k == 0 else None)
+        ax.axvline(offset, color="0.7", linewidth=0.8, linestyle="--")
+        offset += max(history.size - 1, 0)
+    if stages:
+        ax.axvline(offset, color="0.7", linewidth=0.8, linestyle="--")
+    ax.semilogy(offset + np.arange(norms.size), norms, marker=".", color="C0",
+                label="the plan (obstacles at full size)" if stages else None)
     ax.axhline(problem.settings.tolerance, color="k", linestyle=":", linewidth=1.2, label="tolerance")
     ax.set_xlabel("iteration")
     ax.set_ylabel("||e||")

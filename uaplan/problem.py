@@ -68,6 +68,10 @@ class SolverSettings:
             :func:`uaplan.refinement.solve_refining`).
         optimality_tolerance: With an objective, the plan is optimal once the objective's relative
             projected gradient falls below this (:mod:`uaplan.optimality`).
+        grow_obstacles: With obstacles, how many stages they grow in (0: planned around at full
+            size from lambda0): the plan without them first, then around the obstacles shrunk to
+            1/N, 2/N, ... of their size and at full size, each from the last plan
+            (:mod:`uaplan.obstacle_growth`).
         automatic: Whether uaplan chooses the discretization (:mod:`uaplan.discretization`).  By
             default True exactly when none of ``integrator``, ``steps``, ``segments``, ``kernel``
             is given: they start at ``discretization.AUTOMATIC`` and the grid follows the motion.
@@ -92,6 +96,7 @@ class SolverSettings:
     segments: int = None  # type: ignore[assignment]
     refinements: int = 3
     optimality_tolerance: float = 1e-6
+    grow_obstacles: int = 0
     automatic: bool = None  # type: ignore[assignment]
 
     def __post_init__(self):
@@ -111,7 +116,8 @@ class SolverSettings:
                                 ("optimality_tolerance", *limits.OPTIMALITY_TOLERANCE)):
             validation.number(name, getattr(self, name), low, high)
         for name, low, high in (("max_iterations", 1, limits.ITERATIONS), ("steps", 1, limits.STEPS),
-                                ("segments", 1, limits.SEGMENTS), ("refinements", 0, limits.REFINEMENTS)):
+                                ("segments", 1, limits.SEGMENTS), ("refinements", 0, limits.REFINEMENTS),
+                                ("grow_obstacles", 0, limits.OBSTACLE_STAGES)):
             validation.integer(name, getattr(self, name), low, high)
         if self.penalty_step is not None:
             validation.number("penalty_step", self.penalty_step, 1.0 + 1e-12, limits.PENALTY_STEP)

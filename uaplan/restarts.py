@@ -18,7 +18,7 @@ from . import limits, validation
 from .errors import ModelError, ProblemError
 from .iteration import Iteration
 from .problem import Problem
-from .refinement import solve_refining
+from .obstacle_growth import solve_growing
 from .result import PlanResult, Status
 
 
@@ -95,12 +95,12 @@ def plan(
         trial = problem if attempt == 1 else replace(problem, initial=guess, settings=settings)
         try:
             numbered = None if callback is None else (lambda it, k=attempt: callback(it._replace(attempt=k)))
-            result = solve_refining(trial, numbered, on_refine)
+            result = solve_growing(trial, numbered, on_refine)
         except ModelError:
             if attempt == 1:
                 raise  # the task's own lambda0 is singular: refused
             continue  # a singular random guess: try the next one
-        iterations += result.iterations
+        iterations += result.iterations + result.stage_iterations
         result = replace(result, attempts=attempt, total_iterations=iterations,
                          total_elapsed=time.perf_counter() - started)
         if on_attempt is not None:

@@ -82,6 +82,19 @@ def _samples(problem, lam, trajectory: Trajectory, verification: Verification):
     return t, np.array(verification.x[pick]), problem.basis.values(t) @ coefficients.T
 
 
+class StageReport(NamedTuple):
+    """A stage of ``solver.grow_obstacles`` before the plan (:mod:`uaplan.obstacle_growth`)."""
+
+    #: What it planned around, e.g. ``around the obstacles at 1/4 size``.
+    label: str
+    #: How it ended, e.g. ``converged on its grid``.
+    status: str
+    #: Its iterations.
+    iterations: int
+    #: ||e|| per entry of its history (as ``PlanResult.error_norms``).
+    error_norms: np.ndarray
+
+
 @dataclass(frozen=True)
 class PlanResult:
     """Result of :func:`uaplan.plan`.
@@ -117,6 +130,8 @@ class PlanResult:
         cost: The objective's value at ``lam`` (NaN without an objective).
         optimality: The relative projected gradient of the objective at ``lam``
             (:mod:`uaplan.optimality`; NaN without an objective).
+        stages: With ``solver.grow_obstacles``, the stages planned before this plan
+            (:mod:`uaplan.obstacle_growth`), a :class:`StageReport` each; empty otherwise.
     """
 
     status: Status
@@ -141,6 +156,7 @@ class PlanResult:
     costs: np.ndarray = field(default_factory=lambda: np.zeros(0))
     cost: float = math.nan
     optimality: float = math.nan
+    stages: tuple[StageReport, ...] = ()
 
     # derived on the grid when first read (a model call per grid point, not part of the solve)
     @cached_property
@@ -171,8 +187,13 @@ class PlanResult:
         return float(self.t[-1])
 
     @property
+    def stage_iterations(self) -> int:
+        """Iterations of the obstacle-growth stages before this plan (:attr:`stages`)."""
+        return sum(stage.iterations for stage in self.stages)
+
+    @property
     def all_iterations(self) -> int:
-        """Iterations of every initial guess tried."""
+        """Iterations of every initial guess tried (and of every obstacle-growth stage)."""
         return self.iterations if self.total_iterations is None else int(self.total_iterations)
 
     @property
@@ -231,10 +252,10 @@ class PlanResult:
     def summary(self) -> str:
         """A few lines for a terminal: status, iterations, errors, bounds, time."""
         v = self.verification
-        if self.attempts > 1:
+        if self.attempts > 1 or self.stages:
             work = (f"iterations: {self.iterations} in this plan, {self.all_iterations} in all; time: "
-                    f"{self.elapsed:.2f} s for this plan, {self.all_elapsed:.2f} s in all; "
-                    f"initial guesses tried: {self.attempts}")
+                    f"{self.elapsed:.2f} s for this plan, {self.all_elapsed:.2f} s in all"
+                    + (f"; initial guesses tried: {self.attempts}" if self.attempts > 1 else ""))
         else:
             work = f"iterations: {self.iterations}, time: {self.elapsed:.2f} s"
         lines = [
@@ -243,6 +264,9 @@ class PlanResult:
             + (f", grid refined {self.refinements}x to {self.problem.settings.steps} steps"
                if self.refinements and self.problem is not None else ""),
             f"discretization: {self.discretization or 'n/a'}",
+            *([f"obstacles grown in {len(self.stages)} stages before this plan: "
+               + ", ".join(f"{st.label} {st.status} in {st.iterations} iterations" for st in self.stages)]
+              if self.stages else []),
             f"error norm (planner): {self.error_norms[-1]:.3e}" if self.error_norms.size else "error norm: n/a",
             f"terminal error (dense re-simulation): {v.terminal_error:.3e}",
         ]
@@ -278,6 +302,11 @@ class PlanResult:
             iterations=np.int64(self.iterations), attempts=np.int64(self.attempts), elapsed=np.float64(self.elapsed),
             total_iterations=np.int64(self.all_iterations), total_elapsed=np.float64(self.all_elapsed),
             refinements=np.int64(self.refinements),
+            stage_labels=np.array([st.label for st in self.stages], dtype=str),
+            stage_statuses=np.array([st.status for st in self.stages], dtype=str),
+            stage_iterations=np.array([st.iterations for st in self.stages], dtype=np.int64),
+            stage_error_norms=np.concatenate([np.asarray(st.error_norms, float) for st in self.stages] or [np.zeros(0)]),
+            stage_norm_counts=np.array([len(st.error_norms) for st in self.stages], dtype=np.int64),
             integrator=np.str_(self.problem.settings.integrator if self.problem is not None else ""),
             segments=np.int64(self.problem.settings.segments if self.problem is not None else 1),
             automatic=np.bool_(self.problem is not None and self.problem.settings.automatic),
@@ -327,6 +356,7 @@ class SavedResult(NamedTuple):
     costs: np.ndarray | None = None
     cost: float = math.nan
     optimality: float = math.nan
+    stages: tuple[StageReport, ...] = ()
 
 
 def _read_members(path: str) -> dict[str, np.ndarray]:
@@ -441,9 +471,21 @@ def _saved_result(path: str, data: dict[str, np.ndarray]) -> SavedResult:
     if costs.shape != norms.shape:
         raise ResultFileError(path, f"costs has shape {costs.shape}, expected {norms.shape} (one per iteration)")
     scalars = {name: float(key(name, "float", 0)) if name in data else math.nan for name in ("cost", "optimality")}
+    stages: tuple[StageReport, ...] = ()
+    if "stage_labels" in data:
+        labels, statuses = key("stage_labels", "str", 1), key("stage_statuses", "str", 1)
+        iterations, counts = key("stage_iterations", "int", 1), key("stage_norm_counts", "int", 1)
+        stage_norms = key("stage_error_norms", "float", 1).astype(float)
+        if not (labels.shape == statuses.shape == iterations.shape == counts.shape) or np.any(counts < 0) \
+                or int(counts.sum()) != stage_norms.size:
+            raise ResultFileError(path, "its stage_* arrays do not match each other")
+        ends = np.cumsum(counts)
+        stages = tuple(StageReport(str(label), str(status), int(n), stage_norms[end - count:end])
+                       for label, status, n, count, end in zip(labels, statuses, iterations, counts, ends))
     return SavedResult(
         path, t.astype(float), x.astype(float), u.astype(float), tau.astype(float),
         key("lambda", "float", 1).astype(float), norms,
         bool(key("success", "bool", 0)), str(key("status", "str", 0)), str(key("message", "str", 0)),
         goal_path.astype(float), str(key("task_hash", "str", 0)), costs, scalars["cost"], scalars["optimality"],
+        stages,
     )

@@ -800,7 +800,7 @@ def _settings(spec: Any) -> SolverSettings:
         key = f"solver.{name}"
         if name in ("integrator", "kernel"):
             values[name] = _name(value, key, INTEGRATORS if name == "integrator" else KERNELS)
-        elif name == "refinements":
+        elif name in ("refinements", "grow_obstacles"):
             if isinstance(value, float) and value.is_integer():
                 value = int(value)
             if isinstance(value, bool) or not isinstance(value, int) or value < 0:

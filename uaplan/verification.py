@@ -207,6 +207,16 @@ def verify(problem, lam: np.ndarray, method: str = "auto") -> Verification:
     return Verification(t, x, terminal_error, bounds, True, message)
 
 
+#: The message of a plan left without its dense re-simulation.
+NOT_RESIMULATED = "not re-simulated (a stage on the way to the plan)"
+
+
+def not_resimulated(problem) -> Verification:
+    """The report of a plan left without its dense re-simulation (an obstacle-growth stage
+    before the last, :mod:`uaplan.obstacle_growth`): nothing measured, ``success`` False."""
+    return _failed(problem, np.array([0.0, problem.horizon]), NOT_RESIMULATED)
+
+
 def _failed(problem, t: np.ndarray, message: str) -> Verification:
     """The report of a re-simulation that did not reach T: nothing reached, every bound lost."""
     nan_bounds = tuple(BoundReport(label, float(lower), float(upper), np.nan, np.nan, np.inf, -np.inf)
