@@ -277,3 +277,15 @@ def test_an_obstacle_scene_pickles_through_its_grown_stages():
     np.testing.assert_allclose(again.values(x), grown.values(x), atol=1e-12)
     assert np.all(grown.values(x) > clearance.values(x))  # a smaller crate is farther away
     assert copy.copy(grown).labels == clearance.labels
+
+
+def test_check_names_the_stages_or_says_there_is_nothing_to_grow(tmp_path, capsys):
+    assert main(["check", GAP]) == 0
+    assert "obstacle growth: 4 stages, from the plan without the obstacles" in capsys.readouterr().out
+    data = read_yaml(os.path.join(EXAMPLES, "rr_friction.yaml"))
+    data["robot"]["urdf"] = os.path.join(URDF, "rr.urdf")
+    data.setdefault("solver", {})["grow_obstacles"] = 3
+    path = tmp_path / "task.yaml"
+    path.write_text(yaml.safe_dump(data))
+    assert main(["check", str(path)]) == 0
+    assert "obstacle growth: 3 stages asked for, but no clearance bound has obstacles to grow" in capsys.readouterr().out

@@ -341,6 +341,13 @@ def describe(task: Task) -> str:
     lines.append(f"solver: gamma {s.gamma:g}, tolerance {s.tolerance:g}, beta {s.beta:g}, "
                  f"max_iterations {s.max_iterations}, {problem.end_point_map().kernel} kernel"
                  + (f", up to {s.refinements} grid refinements" if s.refinements else ""))
+    if s.grow_obstacles:
+        from .obstacle_growth import growing
+
+        lines.append(f"obstacle growth: {s.grow_obstacles} stages, from the plan without the obstacles"
+                     if growing(problem) else
+                     f"obstacle growth: {s.grow_obstacles} stages asked for, but no clearance bound has obstacles "
+                     "to grow")
     lines.append("discretization: " + describe_discretization(s)
                  + (" - no discretization key given: uaplan starts here and refines the grid as the motion "
                     "demands" if s.automatic else ""))

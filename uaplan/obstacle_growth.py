@@ -38,8 +38,8 @@ from typing import Callable
 
 from .constraints import Clearance
 from .iteration import Iteration
-from .problem import Problem
 from .planner import ImbalancedJacobianPlanner
+from .problem import Problem
 from .refinement import solve_refining
 from .result import PlanResult, StageReport, Status
 

@@ -191,7 +191,8 @@ def plot_convergence(problem: Problem, result, out_dir: str) -> str:
     stages = getattr(result, "stages", ())
     for k, stage in enumerate(stages):
         history = np.asarray(stage.error_norms, dtype=float)
-        ax.semilogy(offset + np.arange(history.size), history, marker=".", color=plt.cm.Greys(0.35 + 0.4 * k / len(stages)),
+        shade = plt.cm.Greys(0.35 + 0.4 * k / len(stages))
+        ax.semilogy(offset + np.arange(history.size), history, marker=".", color=shade,
                     label="obstacles growing, stage by stage" if k == 0 else None)
         ax.axvline(offset, color="0.7", linewidth=0.8, linestyle="--")
         offset += max(history.size - 1, 0)

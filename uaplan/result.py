@@ -305,7 +305,8 @@ class PlanResult:
             stage_labels=np.array([st.label for st in self.stages], dtype=str),
             stage_statuses=np.array([st.status for st in self.stages], dtype=str),
             stage_iterations=np.array([st.iterations for st in self.stages], dtype=np.int64),
-            stage_error_norms=np.concatenate([np.asarray(st.error_norms, float) for st in self.stages] or [np.zeros(0)]),
+            stage_error_norms=np.concatenate([np.asarray(st.error_norms, float) for st in self.stages]
+                                             or [np.zeros(0)]),
             stage_norm_counts=np.array([len(st.error_norms) for st in self.stages], dtype=np.int64),
             integrator=np.str_(self.problem.settings.integrator if self.problem is not None else ""),
             segments=np.int64(self.problem.settings.segments if self.problem is not None else 1),
