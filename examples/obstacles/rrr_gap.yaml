@@ -7,8 +7,10 @@
 # the boxes at full size from lambda0, the hand cuts into a box's corner and stalls there, where
 # the penetration's gradient jumps between the faces; grow_obstacles plans the arm without the
 # boxes first, then around boxes grown from a quarter of their size, so that every iterate stays
-# outside them.  beta = 200 lets the plan run 1-2 cm from the boxes (at the default 100 the
-# penalty of a wrist that must rest in the gap stays above its target).
+# outside them.  The penalty keeps a margin of about ln(T / (beta P*)) / beta from a bound: 0.11 m
+# at the default beta = 100, more than the 0.098 m the gap leaves a link resting in it, so its
+# penalty would stay above the target; beta = 200 needs at most 0.05 m (the plan, near the boxes
+# for the last 0.7 s, comes within 0.035 m of the bound).
 robot:
   urdf: ../../urdf/rrr.urdf
   passive: [wrist]
