@@ -125,8 +125,6 @@ def test_bad_grow_obstacles_is_refused_with_exit_2_writing_nothing(tmp_path, cap
     data = read_yaml(GAP)
     data["robot"]["urdf"] = os.path.join(URDF, "rrr.urdf")
     data["solver"]["grow_obstacles"] = value
-    if value is None:
-        data["solver"]["grow_obstacles"] = None
     path = tmp_path / "task.yaml"
     path.write_text(yaml.safe_dump(data))
     with pytest.raises(TaskError) as error:
