@@ -258,13 +258,13 @@ class SceneData:
         self._names = [g.name for g in scene.geometry.geometryObjects]
         self._coal = coal
         self._models: dict[tuple[tuple[int, int], ...], tuple[Any, Any, list[Any]]] = {}
+        self._last: tuple[Any, Any] = (None, None)  # (the pairs last asked for, their model)
 
     def _model(self, pairs: Sequence[tuple[int, int]]):
         """(GeometryModel, GeometryData, its distance results) whose collision pairs are
         ``pairs``, in their order; the results are references that each computation updates."""
-        found = self._models.get(pairs) if isinstance(pairs, tuple) else None  # (a clearance's own tuple)
-        if found is not None:
-            return found
+        if pairs is self._last[0]:  # a clearance asks with its own tuple, thousands of times a pass
+            return self._last[1]
         key = tuple((int(i), int(j)) for i, j in pairs)
         if key not in self._models:
             model = pin.GeometryModel()
@@ -286,7 +286,8 @@ class SceneData:
                     request.enable_cached_gjk_guess = False
             # (indexing the results copies nothing; listing them copies each: 29 against 4 us)
             self._models[key] = (model, data, [data.distanceResults[k] for k in range(len(key))])
-        return self._models[key]
+        self._last = (pairs, self._models[key])
+        return self._last[1]
 
     def _measure(self, theta: np.ndarray, pairs: Sequence[tuple[int, int]], jacobians: bool):
         """Place the geometries at theta and measure the pairs: (distances, coal's results), a
