@@ -251,9 +251,8 @@ class SceneData:
 
         self.scene = scene
         self.data = scene.robot.model.createData()
-        self.request = coal.DistanceRequest()
+        self.request = coal.DistanceRequest()  # (for a pair measured again, _retry)
         self.request.gjk_tolerance = GJK_TOLERANCE
-        self.result = coal.DistanceResult()
         self._shapes = [g.geometry for g in scene.geometry.geometryObjects]
         self._names = [g.name for g in scene.geometry.geometryObjects]
         self._coal = coal
@@ -311,6 +310,8 @@ class SceneData:
         return d, results
 
     def _retry(self, data, i: int, j: int):
+        """(distance, coal's result) of pair (i, j) at the placements of ``data``, by coal with
+        EPA at the looser tolerances of ``EPA_TOLERANCES``; ModelError where every one fails."""
         coal, placements = self._coal, data.oMg
         a, b = placements[i], placements[j]
         ta, tb = coal.Transform3s(a.rotation, a.translation), coal.Transform3s(b.rotation, b.translation)
