@@ -3,7 +3,9 @@
     python benchmarks/examples.py [--repeats N] [examples/*.yaml ...]
     python benchmarks/examples.py --defaults [--repeats 9]
 
-Prints one table row per task.  ``--defaults`` plans every task twice per repeat, interleaved: with
+Prints one table row per task; without task files, every shipped example (examples/*.yaml and
+examples/obstacles/*.yaml; the obstacle tasks take 5-260 s a plan).  Iterations are counted in all:
+every attempt and obstacle-growth stage.  ``--defaults`` plans every task twice per repeat, interleaved: with
 its own settings ("tuned") and with its discretization keys (integrator, steps, segments, kernel)
 removed, uaplan's own choice; it prints both medians and their ratio.  Speed targets are shown
 here, never asserted in tests.
@@ -37,7 +39,7 @@ def run(path: str, repeats: int) -> dict:
     return {
         "task": os.path.basename(path),
         "status": result.status.value,
-        "iterations": result.iterations,
+        "iterations": result.total_iterations,
         "attempts": result.attempts,
         "median_s": statistics.median(times),
         "per_iteration_ms": 1e3 * result.elapsed / max(result.iterations, 1),
@@ -82,8 +84,8 @@ def defaults(tasks: list[str], repeats: int) -> None:
             s = result.problem.settings
             return f"{s.integrator} x {s.steps}" + (f" x {s.segments}" if s.segments > 1 else "")
         flag = lambda r: "" if r.success else f" {r.status.value}"  # noqa: E731
-        print(f"{name:28s} {grid(tuned) + flag(tuned):22s} {tuned.iterations:5d} {t:9.3f}   "
-              f"{grid(auto) + flag(auto):32s} {auto.iterations:5d} {a:9.3f} {a / t:6.2f}", flush=True)
+        print(f"{name:28s} {grid(tuned) + flag(tuned):22s} {tuned.total_iterations:5d} {t:9.3f}   "
+              f"{grid(auto) + flag(auto):32s} {auto.total_iterations:5d} {a:9.3f} {a / t:6.2f}", flush=True)
 
 
 def main() -> None:
@@ -93,7 +95,8 @@ def main() -> None:
     parser.add_argument("--defaults", action="store_true",
                         help="each task with its settings and without its discretization keys, interleaved")
     args = parser.parse_args()
-    tasks = args.tasks or sorted(glob.glob(os.path.join(EXAMPLES, "*.yaml")))
+    tasks = args.tasks or [path for pattern in ("*.yaml", os.path.join("obstacles", "*.yaml"))
+                           for path in sorted(glob.glob(os.path.join(EXAMPLES, pattern)))]
     if args.defaults:
         defaults(tasks, args.repeats)
         return
