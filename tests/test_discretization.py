@@ -17,6 +17,10 @@ from uaplan.shooting import ShootingMap
 
 RESTARTS = {"rr_friction_restarts.yaml": 4}
 TASKS = sorted(n for n in os.listdir(EXAMPLES) if n.endswith(".yaml"))
+#: The obstacle examples planned here without their keys.  rr_post.yaml is not: its automatic plan
+#: converges and verifies, but after 209 iterations and 260 s (benchmarks/README.md, "Fast by
+#: default"), more than this suite can spend on one plan.
+OBSTACLE_TASKS = ["obstacles/rrr_gap.yaml", "obstacles/ur5_table_crate.yaml"]
 
 
 def stripped(name: str) -> dict:
@@ -155,9 +159,10 @@ def test_the_result_file_records_the_discretization(tmp_path):
 
 # ---- every example without its keys -----------------------------------------------------------
 @pytest.mark.slow
-@pytest.mark.parametrize("name", TASKS)
+@pytest.mark.parametrize("name", TASKS + OBSTACLE_TASKS)
 def test_every_example_without_its_discretization_keys_converges_and_verifies(name):
-    problem = task_from_mapping(stripped(name), base_dir=EXAMPLES).problem
+    base = os.path.dirname(os.path.join(EXAMPLES, name))
+    problem = task_from_mapping(stripped(name), base_dir=base).problem
     assert problem.settings.automatic
     result = plan(problem, restarts=RESTARTS.get(name, 1))
     assert result.success, f"{name}: {result.message}"
