@@ -34,15 +34,29 @@ def grid(text: str) -> tuple[int, int]:
     return value
 
 
+def iterations(text: str) -> int:
+    """A cap on the iterations, 1 to ``uaplan.limits.ITERATIONS``."""
+    try:
+        value = int(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"max iterations {text!r}: expected an integer")
+    if not 1 <= value <= uaplan.limits.ITERATIONS:
+        raise argparse.ArgumentTypeError(f"max iterations {text!r}: need 1 to {uaplan.limits.ITERATIONS}")
+    return value
+
+
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("task", help="a task file")
     parser.add_argument("--grids", required=True, type=lambda s: [grid(g) for g in s.split(",")],
                         help="comma-separated grids, e.g. 40,60,80x4")
-    parser.add_argument("--max-iterations", type=int, default=None,
+    parser.add_argument("--max-iterations", type=iterations, default=None,
                         help="cap on the iterations of each plan (default: the task's)")
     args = parser.parse_args()
-    task = uaplan.load_task(args.task)
+    try:
+        task = uaplan.load_task(args.task)
+    except uaplan.UaplanError as error:
+        parser.error(str(error))
     settings = task.problem.settings
     integrator = settings.integrator
     print(f"{os.path.basename(args.task)}: {integrator}, tolerance {settings.tolerance:g}, from lambda0")
@@ -53,12 +67,16 @@ def main() -> None:
         changes = {"steps": steps, "segments": segments, "integrator": integrator, "automatic": False}
         if args.max_iterations is not None:
             changes["max_iterations"] = args.max_iterations
-        problem = task.problem.with_settings(**changes)
+        label = f"{steps}" + (f"x{segments}" if segments > 1 else "")
+        try:
+            problem = task.problem.with_settings(**changes)
+        except uaplan.UaplanError as error:  # e.g. beyond the grid-table limit
+            print(f"{label:>9s} refused: {error}", flush=True)
+            continue
         started = time.perf_counter()
         result = uaplan.plan(problem)
         elapsed = time.perf_counter() - started
         final = result.problem.settings
-        label = f"{steps}" + (f"x{segments}" if segments > 1 else "")
         done = f"{final.steps}" + (f"x{final.segments}" if final.segments > 1 else "")
         ratio = result.verification.terminal_error / settings.tolerance
         print(f"{label:>9s} {result.status.value:15s} {result.total_iterations:5d} {done:>11s} {elapsed:9.3f} "

@@ -18,7 +18,7 @@ from uaplan.shooting import ShootingMap
 RESTARTS = {"rr_friction_restarts.yaml": 4}
 TASKS = sorted(n for n in os.listdir(EXAMPLES) if n.endswith(".yaml"))
 #: The obstacle examples planned here without their keys.  rr_post.yaml is not: its automatic plan
-#: converges and verifies, but after 209 iterations and 260 s (benchmarks/README.md, "Fast by
+#: converges and verifies, but after 209 iterations and 200-260 s (benchmarks/README.md, "Fast by
 #: default"), more than this suite can spend on one plan.
 OBSTACLE_TASKS = ["obstacles/rrr_gap.yaml", "obstacles/ur5_table_crate.yaml"]
 
