@@ -4,10 +4,11 @@
     python benchmarks/examples.py --defaults [--repeats 9]
 
 Prints one table row per task; without task files, every shipped example (examples/*.yaml and
-examples/obstacles/*.yaml; the obstacle tasks take 5-260 s a plan).  Iterations are counted in all:
-every attempt and obstacle-growth stage.  ``--defaults`` plans every task twice per repeat, interleaved: with
-its own settings ("tuned") and with its discretization keys (integrator, steps, segments, kernel)
-removed, uaplan's own choice; it prints both medians and their ratio.  Speed targets are shown
+examples/obstacles/*.yaml; the obstacle tasks take 5-260 s a plan).  Iterations are counted in
+all, every attempt and obstacle-growth stage (ms/iter is the kept plan's own).  ``--defaults``
+plans every task twice per repeat, interleaved: with its own settings ("tuned") and with its
+discretization keys (integrator, steps, segments, kernel) removed, uaplan's own choice; it prints
+both medians and their ratio.  Speed targets are shown
 here, never asserted in tests.
 """
 
