@@ -34,6 +34,11 @@ def grid(text: str) -> tuple[int, int]:
     return value
 
 
+def label(steps: int, segments: int) -> str:
+    """(600, 1) -> ``"600"``, (40, 4) -> ``"40x4"``: the inverse of :func:`grid`."""
+    return f"{steps}" + (f"x{segments}" if segments > 1 else "")
+
+
 def iterations(text: str) -> int:
     """A cap on the iterations, 1 to ``uaplan.limits.ITERATIONS``."""
     try:
@@ -67,19 +72,19 @@ def main() -> None:
         changes = {"steps": steps, "segments": segments, "integrator": integrator, "automatic": False}
         if args.max_iterations is not None:
             changes["max_iterations"] = args.max_iterations
-        label = f"{steps}" + (f"x{segments}" if segments > 1 else "")
+        name = label(steps, segments)
         try:
             problem = task.problem.with_settings(**changes)
         except uaplan.UaplanError as error:  # e.g. beyond the grid-table limit
-            print(f"{label:>9s} refused: {error}", flush=True)
+            print(f"{name:>9s} refused: {error}", flush=True)
             continue
         started = time.perf_counter()
         result = uaplan.plan(problem)
         elapsed = time.perf_counter() - started
         final = result.problem.settings
-        done = f"{final.steps}" + (f"x{final.segments}" if final.segments > 1 else "")
         ratio = result.verification.terminal_error / settings.tolerance
-        print(f"{label:>9s} {result.status.value:15s} {result.total_iterations:5d} {done:>11s} {elapsed:9.3f} "
+        print(f"{name:>9s} {result.status.value:15s} {result.total_iterations:5d} "
+              f"{label(final.steps, final.segments):>11s} {elapsed:9.3f} "
               f"{ratio:10.3g}", flush=True)
 
 
