@@ -117,6 +117,21 @@ def test_distances_agree_with_coal_called_pair_by_pair():
     assert inside >= 5  # penetrations among them
 
 
+def test_a_list_of_pairs_changed_between_calls_measures_the_new_pairs():
+    """The scene data keeps the model of the pairs it was last asked for; a list the caller then
+    changes must not be served that model (a clearance's own tuple may be)."""
+    robot = rr_robot()
+    scene = Scene(robot, RR, [Cylinder("post", 0.05, 0.2, [0.05, 0.3, 0.0]), Sphere("ball", 0.08, [-0.3, 0.4, 0.0])])
+    clearance = Clearance(scene, ["all", "all"])
+    data, q = clearance._data, np.array([0.3, -0.4])
+    every = data.distances(q, clearance.pairs)
+    pairs = list(clearance.pairs)
+    assert data.distances(q, pairs).tolist() == every.tolist()
+    pairs[:] = pairs[1:2]
+    np.testing.assert_array_equal(data.distances(q, pairs), every[1:2])
+    assert data.distances(q, clearance.pairs).tolist() == every.tolist()
+
+
 def test_a_pair_whose_penetration_coal_gives_up_on_is_measured_again(monkeypatch):
     """coal's -DBL_MAX (EPA gave up) for one pair: that pair is measured again at the looser EPA
     tolerance, the others are kept, and the gradient uses the new witness points."""

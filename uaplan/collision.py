@@ -262,7 +262,8 @@ class SceneData:
     def _model(self, pairs: Sequence[tuple[int, int]]):
         """(GeometryModel, GeometryData, its distance results) whose collision pairs are
         ``pairs``, in their order; the results are references that each computation updates."""
-        if pairs is self._last[0]:  # a clearance asks with its own tuple, thousands of times a pass
+        # a clearance asks with its own tuple, thousands of times a pass (a list could have changed)
+        if pairs is self._last[0] and isinstance(pairs, tuple):
             return self._last[1]
         key = tuple((int(i), int(j)) for i, j in pairs)
         if key not in self._models:
