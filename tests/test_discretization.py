@@ -9,18 +9,18 @@ import yaml
 
 from conftest import EXAMPLES
 from uaplan import FourierBasis, Problem, SolverSettings, load_task, plan, task_from_mapping, verify
-from uaplan.discretization import AUTOMATIC, KEYS, PINNED, GridCheck, automatic_steps, unpinned
+from uaplan.discretization import AUTOMATIC, AUTOMATIC_STAGES, KEYS, PINNED, GridCheck, automatic_steps, unpinned
 from uaplan.errors import ProblemError
+from uaplan.obstacle_growth import growing
 from uaplan.planner import ImbalancedJacobianPlanner
 from uaplan.result import RESULT_SAMPLES
 from uaplan.shooting import ShootingMap
 
 RESTARTS = {"rr_friction_restarts.yaml": 4}
 TASKS = sorted(n for n in os.listdir(EXAMPLES) if n.endswith(".yaml"))
-#: The obstacle examples planned here without their keys.  rr_post.yaml is not: its automatic plan
-#: converges and verifies, but after 209 iterations and 200-260 s (benchmarks/README.md, "Fast by
-#: default"), more than this suite can spend on one plan.
-OBSTACLE_TASKS = ["obstacles/rrr_gap.yaml", "obstacles/ur5_table_crate.yaml"]
+#: The obstacle examples planned here without their keys (rr_post.yaml and ur5_table_crate.yaml
+#: also without grow_obstacles, which they do not name: uaplan grows their obstacles itself).
+OBSTACLE_TASKS = ["obstacles/rrr_gap.yaml", "obstacles/rr_post.yaml", "obstacles/ur5_table_crate.yaml"]
 
 
 def stripped(name: str) -> dict:
@@ -56,6 +56,37 @@ def test_replace_pins_as_the_constructor_would():
     pinned = SolverSettings(integrator="rk8", steps=40, segments=4)
     assert pinned.replace(steps=80) == SolverSettings(integrator="rk8", steps=80, segments=4)
     assert auto.replace(steps=80, automatic=True).automatic  # the planner's own refinement
+
+
+def test_uaplan_grows_the_obstacles_only_where_it_chooses_and_none_are_named():
+    assert SolverSettings().grow_obstacles is None and SolverSettings().obstacle_stages == AUTOMATIC_STAGES
+    assert SolverSettings(steps=60).obstacle_stages == 0  # pinned: today's single stage
+    assert SolverSettings(grow_obstacles=0).obstacle_stages == 0  # named: as named
+    assert SolverSettings(steps=60, grow_obstacles=5).obstacle_stages == 5
+    assert SolverSettings(grow_obstacles=2).replace(steps=60).obstacle_stages == 2
+    assert SolverSettings().replace(steps=60).obstacle_stages == 0  # pins as the constructor would
+    for bad in (-1, 21, 2.5, True, "3"):
+        with pytest.raises(ProblemError) as info:
+            SolverSettings(grow_obstacles=bad)
+        assert info.value.argument == "grow_obstacles"
+
+
+def test_the_automatic_obstacle_growth_is_planned_and_said(tmp_path, capsys):
+    """rr_post without its keys: planned in AUTOMATIC_STAGES stages, each before the last from
+    lambda0 or its predecessor's plan, and the summary says the choice was uaplan's."""
+    from uaplan.cli import main
+
+    base = os.path.join(EXAMPLES, "obstacles")
+    problem = task_from_mapping(stripped("obstacles/rr_post.yaml"), base_dir=base).problem
+    assert growing(problem) and problem.settings.obstacle_stages == AUTOMATIC_STAGES
+    pinned = load_task(os.path.join(base, "rr_post.yaml")).problem
+    assert pinned.settings.obstacle_stages == 0 and not growing(pinned)
+    data = stripped("obstacles/rr_post.yaml")
+    data["robot"]["urdf"] = os.path.normpath(os.path.join(base, data["robot"]["urdf"]))
+    (tmp_path / "rr_post.yaml").write_text(yaml.safe_dump(data))
+    assert main(["check", str(tmp_path / "rr_post.yaml")]) == 0
+    out = capsys.readouterr().out
+    assert f"obstacle growth: {AUTOMATIC_STAGES} stages, from the plan without the obstacles (automatic" in out
 
 
 def test_automatic_must_be_a_bool():

@@ -201,7 +201,8 @@ class Progress:
         stream: Where to write (default standard output).
         restarts: The initial guesses the run may try, for "initial guess k of K".
         free_horizon: Whether the horizon is free (each line then shows the iterate's T).
-        stages: ``solver.grow_obstacles``, for "stage k of N" (:mod:`uaplan.obstacle_growth`).
+        stages: The obstacle-growth stages (``SolverSettings.obstacle_stages``), for "stage k of
+            N" (:mod:`uaplan.obstacle_growth`).
     """
 
     def __init__(self, stream=None, restarts: int = 1, free_horizon: bool = False, stages: int = 0):
@@ -341,13 +342,15 @@ def describe(task: Task) -> str:
     lines.append(f"solver: gamma {s.gamma:g}, tolerance {s.tolerance:g}, beta {s.beta:g}, "
                  f"max_iterations {s.max_iterations}, {problem.end_point_map().kernel} kernel"
                  + (f", up to {s.refinements} grid refinements" if s.refinements else ""))
-    if s.grow_obstacles:
+    if s.obstacle_stages:
         from .obstacle_growth import growing
 
-        lines.append(f"obstacle growth: {s.grow_obstacles} stages, from the plan without the obstacles"
-                     if growing(problem) else
-                     f"obstacle growth: {s.grow_obstacles} stages asked for, but no clearance bound has obstacles "
-                     "to grow")
+        if growing(problem):
+            lines.append(f"obstacle growth: {s.obstacle_stages} stages, from the plan without the obstacles"
+                         + (" (automatic: no solver.grow_obstacles given)" if s.grow_obstacles is None else ""))
+        elif s.grow_obstacles:  # (uaplan's own choice needs no word where there is nothing to grow)
+            lines.append(f"obstacle growth: {s.grow_obstacles} stages asked for, but no clearance bound has "
+                         "obstacles to grow")
     lines.append("discretization: " + describe_discretization(s)
                  + (" - no discretization key given: uaplan starts here and refines the grid as the motion "
                     "demands" if s.automatic else ""))
@@ -416,7 +419,7 @@ def solve_command(args: argparse.Namespace) -> int:
         print(describe(task), flush=True)
         print(f"kernel: {kernel()}", flush=True)
         progress = Progress(restarts=args.restarts, free_horizon=problem.free_horizon is not None,
-                            stages=problem.settings.grow_obstacles)
+                            stages=problem.settings.obstacle_stages)
     result = plan(problem, callback=progress, restarts=args.restarts, seed=args.seed)
     if progress is not None:
         progress.close()

@@ -21,9 +21,18 @@ the shipped examples (benchmarks/README.md, "Fast by default"):
   is not one to continue from).
 * **Refinement by the dense re-simulation's verdict** (:mod:`uaplan.refinement`), as for every
   task.
+* **Obstacles grown in ``AUTOMATIC_STAGES`` stages** (:mod:`uaplan.obstacle_growth`) where the
+  task has obstacles and names no ``grow_obstacles``: the plan without them first (on the compiled
+  kernel: clearance has none), then around them from a third of their size.  The arm past a post
+  (examples/obstacles/rr_post.yaml) converges at once on its tuned 40 steps from lambda0 and on
+  no neighbouring grid; with the automatic grid but no growth it crept for 200 iterations (261 s);
+  with 2-6 stages it takes 48, 25, 29, 33 and 35 iterations in all (16, 6.0, 5.5, 6.4, 7.7 s);
+  the ur5 among a table and a crate 16, 17 and 21 with 2-4 stages (3.9, 3.8, 5.1 s; 4.7 s
+  without).
 
 A task that names any discretization key gets exactly what it names, with the ``PINNED``
-defaults for the rest: ``steps: 1000`` is 1000 rk4 steps of single shooting, never checked.
+defaults for the rest: ``steps: 1000`` is 1000 rk4 steps of single shooting, never checked, and
+obstacles planned around at full size from lambda0 unless ``grow_obstacles`` says otherwise.
 """
 
 from __future__ import annotations
@@ -53,6 +62,9 @@ AIM = 0.1
 GROWTH = (2.0, 16.0)
 #: Control bounds are checked between the grid's points at this many samples per step.
 CONTROL_SAMPLES = 20
+#: Where uaplan chooses, a task with obstacles that names no ``grow_obstacles`` grows them in
+#: this many stages (the module's notes).
+AUTOMATIC_STAGES = 3
 
 
 def automatic_steps(functions: int, segments: int) -> int:

@@ -56,17 +56,17 @@ def stage_label(stage: int, count: int) -> str:
 
 
 def growing(problem: Problem) -> bool:
-    """Whether ``problem`` is planned in stages: ``grow_obstacles`` is set and a clearance bound
-    has obstacles to grow."""
-    return bool(problem.settings.grow_obstacles) and any(
+    """Whether ``problem`` is planned in stages: it has stages (``grow_obstacles``, or uaplan's
+    choice on automatic settings) and a clearance bound has obstacles to grow."""
+    return bool(problem.settings.obstacle_stages) and any(
         isinstance(b, Clearance) and b.scene.obstacles for b in problem.bounds)
 
 
 def stage_problem(problem: Problem, stage: int) -> Problem:
-    """The problem of stage ``stage`` (0 to ``grow_obstacles``): 0 without the clearance bounds,
+    """The problem of stage ``stage`` (0 to the settings' ``obstacle_stages``): 0 without the clearance bounds,
     k with every obstacle at k/N of its size, N the problem itself.  The stages before the last
     have no objective: they are stepping stones, where a plan is enough."""
-    count = problem.settings.grow_obstacles
+    count = problem.settings.obstacle_stages
     if stage == count:
         return problem
     if stage == 0:
@@ -87,7 +87,7 @@ def solve_growing(problem: Problem, callback: Callable[[Iteration], object] | No
     stage, the result is its plan re-simulated on the task itself, with status STOPPED."""
     if not growing(problem):
         return solve_refining(problem, callback, on_refine)
-    count = problem.settings.grow_obstacles
+    count = problem.settings.obstacle_stages
     settings = problem.settings
     plan = None  # (lambda, T) of the last stage that did not fail
     offset, earlier = 0, []

@@ -71,13 +71,16 @@ class SolverSettings:
         grow_obstacles: With obstacles, how many stages they grow in (0: planned around at full
             size from lambda0): the plan without them first, then around the obstacles shrunk to
             1/N, 2/N, ... of their size and at full size, each from the last plan
-            (:mod:`uaplan.obstacle_growth`).
-        automatic: Whether uaplan chooses the discretization (:mod:`uaplan.discretization`).  By
-            default True exactly when none of ``integrator``, ``steps``, ``segments``, ``kernel``
-            is given: they start at ``discretization.AUTOMATIC`` and the grid follows the motion.
-            Naming any of them pins the discretization: the others take
-            ``discretization.PINNED`` (rk4 x 1000 steps, single shooting), in the constructor and
-            in :meth:`replace` alike.
+            (:mod:`uaplan.obstacle_growth`).  None (the default) leaves it to uaplan:
+            ``discretization.AUTOMATIC_STAGES`` on automatic settings, 0 on pinned ones
+            (:attr:`obstacle_stages` is the number planned).
+        automatic: Whether uaplan chooses the discretization (:mod:`uaplan.discretization`), and
+            with it the obstacle growth where ``grow_obstacles`` is not given.  By default True
+            exactly when none of ``integrator``, ``steps``, ``segments``, ``kernel`` is given:
+            they start at ``discretization.AUTOMATIC`` and the grid follows the motion.  Naming
+            any of them pins the discretization: the others take ``discretization.PINNED`` (rk4 x
+            1000 steps, single shooting, no obstacle growth), in the constructor and in
+            :meth:`replace` alike.
 
     The four discretization fields are None only until construction resolves them.
     """
@@ -96,7 +99,7 @@ class SolverSettings:
     segments: int = None  # type: ignore[assignment]
     refinements: int = 3
     optimality_tolerance: float = 1e-6
-    grow_obstacles: int = 0
+    grow_obstacles: int | None = None
     automatic: bool = None  # type: ignore[assignment]
 
     def __post_init__(self):
@@ -116,9 +119,10 @@ class SolverSettings:
                                 ("optimality_tolerance", *limits.OPTIMALITY_TOLERANCE)):
             validation.number(name, getattr(self, name), low, high)
         for name, low, high in (("max_iterations", 1, limits.ITERATIONS), ("steps", 1, limits.STEPS),
-                                ("segments", 1, limits.SEGMENTS), ("refinements", 0, limits.REFINEMENTS),
-                                ("grow_obstacles", 0, limits.OBSTACLE_STAGES)):
+                                ("segments", 1, limits.SEGMENTS), ("refinements", 0, limits.REFINEMENTS)):
             validation.integer(name, getattr(self, name), low, high)
+        if self.grow_obstacles is not None:
+            validation.integer("grow_obstacles", self.grow_obstacles, 0, limits.OBSTACLE_STAGES)
         if self.penalty_step is not None:
             validation.number("penalty_step", self.penalty_step, 1.0 + 1e-12, limits.PENALTY_STEP)
         if self.gamma > self.max_step:
@@ -131,6 +135,14 @@ class SolverSettings:
                 raise ProblemError.of(name, value, f"must be one of {', '.join(choices)}")
         if self.kernel == "compiled" and not compiled_available():
             raise ProblemError.of("kernel", self.kernel, "the compiled kernel was not built with this install")
+
+    @property
+    def obstacle_stages(self) -> int:
+        """The obstacle-growth stages planned: ``grow_obstacles`` where given, else
+        ``discretization.AUTOMATIC_STAGES`` on automatic settings and 0 on pinned ones."""
+        if self.grow_obstacles is not None:
+            return self.grow_obstacles
+        return discretization.AUTOMATIC_STAGES if self.automatic else 0
 
     def replace(self, **changes) -> "SolverSettings":
         """A copy with some settings changed.  Naming a discretization key (without
