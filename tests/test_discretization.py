@@ -9,7 +9,8 @@ import yaml
 
 from conftest import EXAMPLES
 from uaplan import FourierBasis, Problem, SolverSettings, load_task, plan, task_from_mapping, verify
-from uaplan.discretization import AUTOMATIC, AUTOMATIC_STAGES, KEYS, PINNED, GridCheck, automatic_steps, unpinned
+from uaplan.discretization import (AUTOMATIC, AUTOMATIC_STAGES, KEYS, PINNED, GridCheck, automatic_steps, describe,
+                                   unpinned)
 from uaplan.errors import ProblemError
 from uaplan.obstacle_growth import growing
 from uaplan.planner import ImbalancedJacobianPlanner
@@ -89,6 +90,32 @@ def test_the_automatic_obstacle_growth_is_planned_and_said(tmp_path, capsys):
     assert f"obstacle growth: {AUTOMATIC_STAGES} stages, from the plan without the obstacles (automatic" in out
 
 
+def test_a_grid_in_pieces_is_validated_and_replaced_as_a_whole():
+    s = SolverSettings(steps=90, pieces=(10, 50, 30))
+    assert s.pieces == (10, 50, 30) and describe(s) == "rk4 x 90 steps (10+50+30), single shooting"
+    assert s.replace(steps=60).pieces is None  # new steps, shared out evenly
+    assert s.replace(pieces=(20, 20, 20)).steps == 60
+    auto = SolverSettings().replace(pieces=(10, 10, 10, 30))
+    assert auto.steps == 60 and auto.automatic and auto.integrator == "rk8"  # pieces do not pin
+    for bad, reason in (([10, 30], "tuple"), ((), "tuple"), ((10, 0), "pieces"), ((10, 2.5), "pieces"),
+                        ((40, 41), "sum to steps"), ((20, 20), "one per segment")):
+        with pytest.raises(ProblemError, match=reason) as info:
+            SolverSettings(steps=80 if reason == "sum to steps" else 40, pieces=bad,
+                           segments=4 if reason == "one per segment" else 1)
+        assert info.value.argument == "pieces"
+
+
+def test_the_acrobots_automatic_grid_follows_its_motion():
+    """The swing-up is violent at its end: the automatic grid puts most of its steps there, plans
+    on fewer steps than the tuned even 600, and verifies."""
+    problem = task_from_mapping(stripped("acrobot_swing_up.yaml"), base_dir=EXAMPLES).problem
+    result = plan(problem)
+    assert result.success, result.message
+    pieces = result.problem.settings.pieces
+    assert pieces is not None and pieces[-1] > 2 * pieces[0] and sum(pieces) < 600
+    assert "+".join(str(n) for n in pieces) in result.discretization
+
+
 def test_automatic_must_be_a_bool():
     with pytest.raises(ProblemError, match="True or False") as info:
         SolverSettings(automatic="yes")
@@ -128,15 +155,22 @@ def test_the_check_estimates_the_grids_own_error_and_asks_for_the_steps_it_needs
         shooting = ShootingMap(problem, 1)
         evaluation = shooting(lam)
         true = float(np.linalg.norm(evaluation.final_state - dense))
-        half = ShootingMap(problem, 1, steps=steps // 2)(lam)
+        assert shooting.pieces == (-(-steps // 4),) * 4  # the automatic grid's four pieces
+        half = ShootingMap(problem, 1, steps=tuple(n // 2 for n in shooting.pieces))(lam)
         estimate = float(np.linalg.norm(half.final_state - evaluation.final_state)) / (2.0 ** 8 - 1.0)
         assert (estimate > aim) == (true > aim), (steps, true, estimate)
         if steps >= 300:
             assert true / 15 < estimate < 15 * true, (steps, true, estimate)
         growth = GridCheck(planner).growth(shooting, lam, evaluation)
         if estimate > aim:
-            assert growth is not None and 2.0 <= growth <= 16.0
-            assert growth in (2.0, 16.0) or estimate / growth ** 8 == pytest.approx(aim, rel=1e-9)
+            # each piece's own error: the piece on half its steps from where the motion enters it
+            x, cuts, ends = evaluation.trajectory.x, np.linspace(0.0, 3.0, 5), np.cumsum([0] + list(shooting.pieces))
+            local = np.array([np.linalg.norm(problem.end_point_map(n // 2, a, b)(lam, x0=x[i]).final_state - x[j])
+                              for n, a, b, i, j in zip(shooting.pieces, cuts[:-1], cuts[1:], ends[:-1], ends[1:])])
+            assert growth is not None and all(1.0 <= f <= 16.0 for f in growth) and max(growth) >= 2.0
+            assert growth[int(np.argmax(local))] == max(growth)  # the roughest piece grows most
+            predicted = sum(share * estimate / f ** 8 for share, f in zip(local / local.sum(), growth))
+            assert predicted <= aim * (1 + 1e-9) or 16.0 in growth, (steps, growth, predicted)
         else:
             assert growth is None
 

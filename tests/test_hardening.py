@@ -311,6 +311,10 @@ def test_seed_and_restarts_out_of_range_exit_two(tmp_path, capsys):
     (lambda: uaplan.verify(uaplan.load_task(os.path.join(EXAMPLES, "rr_friction.yaml")).problem, np.zeros(3)),
      "lam"),
     (lambda: uaplan.SolverSettings(integrator=["rk4"]), "integrator"),
+    (lambda: uaplan.SolverSettings(steps=10**9, pieces=(10**9,)), "steps"),
+    (lambda: uaplan.SolverSettings(steps=100_000, pieces=(1,) * 100_000), "pieces"),
+    (lambda: uaplan.SolverSettings(steps=40, pieces=[20, 20]), "pieces"),
+    (lambda: uaplan.SolverSettings(grow_obstacles=10**9), "grow_obstacles"),
 ])
 def test_api_errors_name_the_argument(call, argument):
     with pytest.raises(ProblemError) as info:

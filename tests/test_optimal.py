@@ -63,7 +63,7 @@ def _stand_in_planner(goal, steps=1000, harmonics=3, T=1.0, objective=None, free
         epm_free = epm
         epm = lambda z, jacobian=False: epm_free(z[:s], jacobian=jacobian, horizon=z[s])  # noqa: E731
     settings = SimpleNamespace(tolerance=1e-10, optimality_tolerance=1e-9, regularization=1e-6, steps=steps,
-                               integrator="rk4")
+                               integrator="rk4", pieces=None, automatic=False)
     problem.settings = settings
     history = []
     planner = SimpleNamespace(problem=problem, settings=settings, end_point_map=epm, penalty_goal=0.5e-10,

@@ -48,7 +48,8 @@ def test_consistent_nodes_reproduce_single_shooting(rng):
     single = ShootingMap(problem, 1)(lam)
     # nodes where the single-shooting motion passes: no defects, the same end point and penalty
     z = shooting.initial_point(lam, problem.with_settings(steps=90).end_point_map()(lam))
-    nodes = ShootingMap(problem, 1).maps[0](lam).x[[30, 60]]
+    (whole,) = ShootingMap(problem, 1).maps[0]
+    nodes = whole(lam).x[[30, 60]]
     z[7:] = nodes.ravel()
     lifted = shooting(z)
     np.testing.assert_allclose(lifted.defects, 0.0, atol=1e-12)
@@ -80,7 +81,7 @@ def test_condensed_jacobian_holds_the_defects(rng):
 
     def end_point(parameters):
         x = np.asarray(problem.start, float)
-        for i, segment in enumerate(shooting.maps):
+        for i, (segment,) in enumerate(shooting.maps):
             x = segment(parameters, x0=x).final_state
             if i < 2:
                 x = x - held[i]
@@ -210,3 +211,100 @@ def test_the_crawl_rule_ends_a_creeping_lifted_run_early_and_spares_one_that_rec
     # 9 knots, |v| <= 8: the lifted steps dip to 0.03-0.06 and recover; single shooting fails
     recovering = plan(_two_passive_bspline(9, 8.0).with_settings(segments=4))
     assert recovering.success and np.count_nonzero(recovering.step_sizes == 0) == 1  # no hand-over
+
+
+# ---- grids in pieces (the automatic grid that follows the motion) -------------------------------
+@pytest.mark.parametrize("kernel", ["python", "compiled"])
+def test_a_grid_in_uneven_pieces_is_differentiated_by_the_chain_rule(kernel, rng):
+    """Single shooting over pieces of 10, 35, 20 and 25 steps: the end point is the pieces' own
+    maps run one after the other, and the chained sensitivities (end point, penalty, costs) are
+    the finite differences of the map."""
+    from uaplan.kernel import compiled_available
+
+    if kernel == "compiled" and not compiled_available():
+        pytest.skip("compiled kernel not built")
+    problem = lifted_problem(kernel).with_settings(pieces=(10, 35, 20, 25), segments=1)
+    assert problem.settings.steps == 90
+    shooting = ShootingMap(problem, 1)
+    assert shooting.pieces == (10, 35, 20, 25) and shooting.steps == 90
+    lam = rng.normal(scale=0.7, size=7)
+    ev = shooting(lam, jacobian=True)
+    assert ev.penalty > 1e-3
+    x, cuts = np.asarray(problem.start, float), np.linspace(0.0, 1.0, 5)
+    for n, a, b in zip((10, 35, 20, 25), cuts[:-1], cuts[1:]):
+        x = problem.end_point_map(n, a, b)(lam, x0=x).final_state
+    np.testing.assert_allclose(ev.final_state, x, rtol=0, atol=1e-13)
+    assert len(ev.trajectory.t) == 91 and np.all(np.diff(ev.trajectory.t) > 0)
+
+    def outputs(v):
+        e = shooting(v)
+        return np.concatenate((e.final_state, [e.penalty, e.costs[0]]))
+
+    J = np.vstack((ev.jacobian, ev.penalty_gradient, ev.cost_gradients[0]))
+    np.testing.assert_allclose(J, finite_difference(outputs, lam, h=1e-6), rtol=0, atol=3e-7 * max(1.0, np.abs(J).max()))
+
+
+def test_a_chain_started_from_a_node_is_differentiated_in_the_node_too(rng):
+    """The chain's columns for its start state (a segment after the first): finite differences
+    in (x0, lambda)."""
+    from uaplan.shooting import chained
+
+    problem = lifted_problem("python")
+    maps = [problem.end_point_map(n, a, b) for n, a, b in ((7, 0.2, 0.4), (12, 0.4, 0.7), (9, 0.7, 1.0))]
+    x0, lam = np.array([0.01, 0.1, -1.0, 0.5]), rng.normal(scale=0.7, size=7)
+    part = chained(maps, lam, x0, True, True, None)
+
+    def outputs(v):
+        p = chained(maps, v[4:], v[:4], False, False, None)
+        return np.concatenate((p.final_state, [p.penalty, p.costs[0]]))
+
+    J = np.vstack((part.jacobian, part.penalty_gradient, part.cost_gradients[0]))
+    assert J.shape == (6, 4 + 7)
+    np.testing.assert_allclose(J, finite_difference(outputs, np.concatenate((x0, lam)), h=1e-6), rtol=0,
+                               atol=3e-7 * max(1.0, np.abs(J).max()))
+
+
+def test_even_pieces_are_the_whole_grid():
+    """Chained even pieces are the grid in one (which is why a map runs them as one)."""
+    from uaplan.shooting import chained
+
+    problem = lifted_problem("python").with_settings(segments=1)
+    lam = np.linspace(-0.5, 0.5, 7)
+    whole = ShootingMap(problem, 1)(lam, jacobian=True)
+    maps = [problem.end_point_map(30, a, b) for a, b in ((0.0, 1 / 3), (1 / 3, 2 / 3), (2 / 3, 1.0))]
+    pieces = chained(maps, lam, np.asarray(problem.start, float), True, False, None)
+    assert len(ShootingMap(problem.with_settings(pieces=(30, 30, 30)), 1).maps[0]) == 1
+    for a, b in ((whole.final_state, pieces.final_state), (whole.jacobian, pieces.jacobian),
+                 (whole.penalty_gradient, pieces.penalty_gradient), (whole.trajectory.x, pieces.x)):
+        np.testing.assert_allclose(a, b, rtol=1e-11, atol=1e-13)
+
+
+def test_pieces_are_one_per_segment_or_all_on_one():
+    problem = lifted_problem("python")
+    with pytest.raises(ValueError, match="one per segment or all on one"):
+        ShootingMap(problem, 2, steps=(30, 30, 30))
+    assert [len(segment) for segment in ShootingMap(problem, 3, steps=(30, 20, 40)).maps] == [1, 1, 1]
+
+
+def test_pieces_on_a_free_horizon_scale_with_t():
+    """The time-optimal swing-up (T an unknown) on uneven pieces: the chained sensitivities,
+    d/dT included, are the map's finite differences."""
+    import yaml
+
+    from uaplan import task_from_mapping
+    from uaplan.discretization import unpinned
+
+    with open(os.path.join(EXAMPLES, "pr_min_time.yaml")) as f:
+        problem = task_from_mapping(unpinned(yaml.safe_load(f)), base_dir=EXAMPLES).problem
+    assert problem.free_horizon is not None
+    shooting = ShootingMap(problem.with_settings(pieces=(7, 15, 10, 8), segments=1, automatic=True), 1)
+    z = np.asarray(problem.initial_plan, float) + 0.1
+    ev = shooting(z, jacobian=True)
+    assert ev.jacobian.shape[1] == z.size  # lambda and T
+
+    def outputs(v):
+        e = shooting(v)
+        return np.append(e.final_state, e.penalty)
+
+    J = np.vstack((ev.jacobian, ev.penalty_gradient))
+    np.testing.assert_allclose(J, finite_difference(outputs, z, h=1e-6), rtol=0, atol=3e-7 * max(1.0, np.abs(J).max()))

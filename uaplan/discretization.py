@@ -18,17 +18,20 @@ the shipped examples (benchmarks/README.md, "Fast by default"):
   where it exceeds ``AIM`` of the tolerance, or a control bound is crossed between the grid's
   points, the steps grow as the order predicts and the iteration goes back to the last iterate
   the grid was fine for, on the finer grid (a step computed on a grid too coarse for its motion
-  is not one to continue from).
+  is not one to continue from).  The grid follows the motion in time too: it is cut into
+  ``PIECES`` equal-length pieces (one per segment; on single shooting chained), each with its own
+  steps, and the steps grow where the error is, not everywhere (the acrobot: 72 + 74 + 92 + 288
+  steps where even pieces grew to 914).
 * **Refinement by the dense re-simulation's verdict** (:mod:`uaplan.refinement`), as for every
   task.
 * **Obstacles grown in ``AUTOMATIC_STAGES`` stages** (:mod:`uaplan.obstacle_growth`) where the
   task has obstacles and names no ``grow_obstacles``: the plan without them first (on the compiled
   kernel: clearance has none), then around them from a third of their size.  The arm past a post
-  (examples/obstacles/rr_post.yaml) converges at once on its tuned 40 steps from lambda0 and on
-  no neighbouring grid; with the automatic grid but no growth it crept for 200 iterations (261 s);
-  with 2-6 stages it takes 48, 25, 29, 33 and 35 iterations in all (16, 6.0, 5.5, 6.4, 7.7 s);
-  the ur5 among a table and a crate 16, 17 and 21 with 2-4 stages (3.9, 3.8, 5.1 s; 4.7 s
-  without).
+  (examples/obstacles/rr_post.yaml) converges at full size from lambda0 on its tuned 40 steps
+  and on 80, but not on 60 or 120; with the automatic grid and no growth it crept for 209
+  iterations (261 s); with 2-6 stages it takes 48, 25, 29, 33 and 35 iterations in all (16, 6.0,
+  5.5, 6.4, 7.7 s); the ur5 among a table and a crate 16, 17 and 21 with 2-4 stages (3.9, 3.8,
+  5.1 s; 4.7 s without).
 
 A task that names any discretization key gets exactly what it names, with the ``PINNED``
 defaults for the rest: ``steps: 1000`` is 1000 rk4 steps of single shooting, never checked, and
@@ -56,6 +59,9 @@ AUTOMATIC: dict[str, str | int] = {"integrator": "rk8", "steps": 40, "segments":
 PINNED: dict[str, str | int] = {"integrator": "rk4", "steps": 1000, "segments": 1, "kernel": "auto"}
 #: The automatic grid has at least this many steps per basis function.
 FUNCTION_STEPS = 2
+#: The automatic grid is cut into this many equal-length pieces, each with its own steps (one per
+#: multiple-shooting segment).
+PIECES = int(AUTOMATIC["segments"])
 #: A checked grid is fine while its error is below this fraction of the tolerance.
 AIM = 0.1
 #: A check grows the steps at least this and at most this many times.
@@ -84,10 +90,23 @@ def unpinned(task: Mapping[str, Any]) -> dict[str, Any]:
     return data
 
 
+def piece_steps(settings, segments: int) -> tuple[int, ...]:
+    """The steps of each equal-length piece of [0, T] on a map over ``segments``: the settings'
+    own ``pieces``, else their steps shared out evenly (rounded up) over the segments, or on
+    automatic single shooting over ``PIECES`` pieces (the grid the check can grow piece by piece)."""
+    if settings.pieces is not None:
+        return tuple(settings.pieces)
+    count = segments if segments > 1 or not settings.automatic else PIECES
+    return (max(1, math.ceil(settings.steps / count)),) * count
+
+
 def describe(settings) -> str:
-    """The discretization in words, e.g. ``rk8 x 40 steps, 4 segments (automatic)``."""
+    """The discretization in words, e.g. ``rk8 x 40 steps, 4 segments (automatic)``, with an
+    uneven grid's pieces: ``rk8 x 408 steps (60+60+60+228), single shooting (automatic)``."""
     segments = "single shooting" if settings.segments == 1 else f"{settings.segments} segments"
-    return (f"{settings.integrator} x {settings.steps} steps, {segments}"
+    pieces = settings.pieces
+    uneven = f" ({'+'.join(str(n) for n in pieces)})" if pieces is not None and len(set(pieces)) > 1 else ""
+    return (f"{settings.integrator} x {settings.steps} steps{uneven}, {segments}"
             + (" (automatic)" if settings.automatic else ""))
 
 
@@ -101,40 +120,79 @@ class GridCheck:
     against 3.2 ms on the PR swing-up's 4 x 10 rk8 steps) and estimates the grid's own
     error by Richardson extrapolation, |e_(N/2) - e_N| / (2^p - 1) on the state's rows (the
     defects and the goal's; the penalty's own quadrature is left to the dense re-simulation,
-    which measures the bounds themselves).  It returns the factor by which the steps must grow
-    for that error to fall below ``AIM`` of the tolerance, or None where the grid is fine.  On
-    the acrobot's plan the estimate is within a factor 15 of the true error from 300 steps on
-    (tests/test_discretization.py); on coarser grids, where neither grid is near its asymptotic
-    regime, it understates the error (80 steps: 0.07 for 4.7) but still far exceeds the aim, so
-    the steps grow by the largest factor, and the next check judges again.
+    which measures the bounds themselves).  Where that error is below ``AIM`` of the tolerance,
+    the grid is fine and it returns None.  On the acrobot's plan the estimate is within a factor
+    15 of the true error from 300 steps on (tests/test_discretization.py); on coarser grids, where
+    neither grid is near its asymptotic regime, it understates the error (80 steps: 0.07 for 4.7)
+    but still far exceeds the aim, so the steps grow by the largest factor, and the next check
+    judges again.
+
+    Otherwise it returns the factor by which each piece's steps must grow (:func:`piece_steps`):
+    the error is shared out over the pieces as their own local errors are (each piece once more
+    on half its steps from the state where the motion enters it; on multiple shooting that is
+    the half-grid pass itself, piece by piece), and a piece grows, as the order predicts, until
+    its share is below the aim's equal share, or not at all where it already is.  A swing-up's
+    error sits where it is violent: the acrobot's plan on 16 pieces of 38 rk8 steps has
+    local errors of 6.5e-8, 2.8e-8 and 8.6e-10 in the last three pieces and below 1e-10 in the
+    other 13; on 60 + 60 + 60 + 228 steps its end point is within 9.2e-9 of the exact one, where
+    600 even steps miss by 2.6e-7 and 912 by 1.3e-9.
     """
 
     def __init__(self, planner):
         self.planner = planner
-        self._coarse: dict[tuple[int, int], ShootingMap] = {}
+        self._coarse: dict[tuple[tuple[int, ...], int], ShootingMap] = {}
         self._phi: dict[int, np.ndarray] = {}  # basis values on CONTROL_SAMPLES per step
+        self._pieces: dict[tuple[int, ...], list] = {}  # each piece's map on half its steps
 
-    def growth(self, shooting, z: np.ndarray, evaluation) -> float | None:
+    def growth(self, shooting, z: np.ndarray, evaluation) -> tuple[float, ...] | None:
         from .shooting import ShootingMap
 
         planner = self.planner
         settings = planner.settings
-        half = shooting.steps // 2
-        if half < shooting.segments:
+        if min(shooting.pieces) < 2:
             return None
+        half = tuple(n // 2 for n in shooting.pieces)
         key = (half, shooting.segments)
         if key not in self._coarse:
             self._coarse[key] = ShootingMap(planner.problem, shooting.segments, steps=half)
         coarse = self._coarse[key](z)
         order = INTEGRATORS[settings.integrator].order
+        everywhere = (GROWTH[0],) * len(half)
         if not coarse.finite:
-            return GROWTH[0]
+            return everywhere
         rows = evaluation.defects.size + planner.problem.target.dim
         difference = planner.error(coarse)[:rows] - planner.error(evaluation)[:rows]
-        shortfall = float(np.linalg.norm(difference)) / (2.0 ** order - 1.0) / (AIM * settings.tolerance)
-        if not shortfall > 1.0:
-            return GROWTH[0] if self._control_bound_crossed_between(z, evaluation) else None
-        return min(GROWTH[1], max(GROWTH[0], shortfall ** (1.0 / order)))
+        aim = AIM * settings.tolerance
+        error = float(np.linalg.norm(difference)) / (2.0 ** order - 1.0)
+        if not error > aim:
+            return everywhere if self._control_bound_crossed_between(z, evaluation) else None
+        local = self._local_errors(shooting, half, z, evaluation, coarse)
+        shares = local / local.sum() if local.sum() > 0.0 and np.all(np.isfinite(local)) else \
+            np.full(len(half), 1.0 / len(half))
+        factors = []
+        for share in shares:
+            shortfall = share * error / (aim / len(half))
+            factors.append(1.0 if not shortfall > 1.0 else min(GROWTH[1], max(GROWTH[0], shortfall ** (1.0 / order))))
+        return tuple(factors)
+
+    def _local_errors(self, shooting, half: tuple[int, ...], z: np.ndarray, evaluation, coarse) -> np.ndarray:
+        """Each piece's own error, |x_k on half its steps - x_k| from where the motion enters it."""
+        if len(shooting.pieces) == 1:
+            return np.ones(1)
+        if shooting.segments > 1:  # one piece per segment, each from its node: the half-grid pass's own
+            fine = np.append(evaluation.defects, evaluation.final_state)
+            rough = np.append(coarse.defects, coarse.final_state)
+            return np.linalg.norm((rough - fine).reshape(shooting.segments, -1), axis=1)
+        plan, _ = shooting.split(z)
+        lam, horizon = shooting.problem.split_plan(plan)
+        free = None if shooting.problem.free_horizon is None else horizon
+        if half not in self._pieces:
+            cuts = np.linspace(0.0, shooting.problem.horizon, len(half) + 1)
+            self._pieces[half] = [shooting.problem.end_point_map(n, a, b) for n, a, b in zip(half, cuts[:-1], cuts[1:])]
+        x = evaluation.trajectory.x
+        ends = np.cumsum((0,) + shooting.pieces)
+        return np.array([np.linalg.norm(m(lam, x0=x[a], horizon=free).final_state - x[b])
+                         for m, a, b in zip(self._pieces[half], ends[:-1], ends[1:])])
 
     def _control_bound_crossed_between(self, z: np.ndarray, evaluation) -> bool:
         """Whether u = P(t) lambda, which needs no integration, crosses a control bound between

@@ -33,6 +33,7 @@ from typing import NamedTuple
 import numpy as np
 
 from .costs import ControlEffort
+from .discretization import piece_steps
 from .horizon import AT_BOUND
 from .integrators import INTEGRATORS
 from .objective import effort_gram
@@ -160,10 +161,14 @@ def initial_hessian(problem, lam: np.ndarray, m: Model) -> np.ndarray:
     H = np.zeros((size, size))
     scale = 0.0
     settings = problem.settings
+    pieces = piece_steps(settings, 1)
+    cuts = np.linspace(0.0, basis.horizon, len(pieces) + 1)
     for weight, cost in problem.objective.terms:
         if isinstance(cost, ControlEffort):
             weights = np.ones(problem.robot.m) if cost.weights is None else cost.weights
-            H[:s, :s] += weight * effort_gram(basis, settings.steps, INTEGRATORS[settings.integrator], weights)
+            H[:s, :s] += weight * sum(  # on each piece of the grid (a single one unless automatic)
+                effort_gram(basis, n, INTEGRATORS[settings.integrator], weights, a, b)
+                for n, a, b in zip(pieces, cuts[:-1], cuts[1:]))
         else:
             scale += weight
     if scale or not np.any(H):

@@ -111,7 +111,7 @@ class ImbalancedJacobianPlanner:
         self.callback = callback
         #: The paper's end-point map (single shooting) and, with ``settings.segments`` > 1, the
         #: lifted multiple-shooting map the iteration starts on.
-        self._maps: dict[tuple[int, int], ShootingMap] = {}
+        self._maps: dict[tuple, ShootingMap] = {}
         self.end_point_map = self.map_for(problem, 1)
         self.shooting_map = self.map_for(problem, self.settings.segments) if self.settings.segments > 1 else None
         #: The automatic grid's check (:mod:`uaplan.discretization`), None for a pinned one.
@@ -124,7 +124,7 @@ class ImbalancedJacobianPlanner:
     def map_for(self, problem: Problem, segments: int) -> ShootingMap:
         """The shooting map of ``problem`` (one of this planner's grids) over ``segments``,
         built once per grid."""
-        key = (problem.settings.steps, segments)
+        key = (problem.settings.steps, problem.settings.pieces, segments)
         if key not in self._maps:
             self._maps[key] = ShootingMap(problem, segments)
         return self._maps[key]
@@ -136,13 +136,13 @@ class ImbalancedJacobianPlanner:
         growth = None if self._grid is None else self._grid.growth(shooting, z, evaluation)
         return None if growth is None else self.refine_grid(shooting, growth)
 
-    def refine_grid(self, shooting: ShootingMap, factor: float) -> ShootingMap | None:
-        """Move this planner to a grid ``factor`` times finer (the automatic grid's check):
-        the map on it that stands for ``shooting``, or None where the finer grid is beyond the
-        limits of :mod:`uaplan.limits`."""
-        steps = math.ceil(factor * self.settings.steps)
+    def refine_grid(self, shooting: ShootingMap, factors: tuple[float, ...]) -> ShootingMap | None:
+        """Move this planner to a grid whose pieces have ``factors`` times the steps of
+        ``shooting``'s (the automatic grid's check): the map on it that stands for ``shooting``,
+        or None where the finer grid is beyond the limits of :mod:`uaplan.limits`."""
+        pieces = tuple(math.ceil(f * n) for f, n in zip(factors, shooting.pieces))
         try:
-            problem = self.problem.with_settings(steps=steps, automatic=True)
+            problem = self.problem.with_settings(pieces=pieces, automatic=True)
         except ProblemError:
             return None
         lifted = shooting is self.shooting_map

@@ -74,6 +74,11 @@ class SolverSettings:
             (:mod:`uaplan.obstacle_growth`).  None (the default) leaves it to uaplan:
             ``discretization.AUTOMATIC_STAGES`` on automatic settings, 0 on pinned ones
             (:attr:`obstacle_stages` is the number planned).
+        pieces: The automatic grid that follows the motion: the steps of each of equal-length
+            pieces of [0, T] (they sum to ``steps``; one piece per segment, or all chained on
+            single shooting).  None (the default) shares ``steps`` out evenly
+            (:func:`uaplan.discretization.piece_steps`).  The automatic grid's check sets it
+            (:mod:`uaplan.discretization`); :meth:`replace` with ``steps`` alone drops it.
         automatic: Whether uaplan chooses the discretization (:mod:`uaplan.discretization`), and
             with it the obstacle growth where ``grow_obstacles`` is not given.  By default True
             exactly when none of ``integrator``, ``steps``, ``segments``, ``kernel`` is given:
@@ -100,6 +105,7 @@ class SolverSettings:
     refinements: int = 3
     optimality_tolerance: float = 1e-6
     grow_obstacles: int | None = None
+    pieces: tuple[int, ...] | None = None
     automatic: bool = None  # type: ignore[assignment]
 
     def __post_init__(self):
@@ -123,6 +129,15 @@ class SolverSettings:
             validation.integer(name, getattr(self, name), low, high)
         if self.grow_obstacles is not None:
             validation.integer("grow_obstacles", self.grow_obstacles, 0, limits.OBSTACLE_STAGES)
+        if self.pieces is not None:
+            if not isinstance(self.pieces, tuple) or not 1 <= len(self.pieces) <= limits.SEGMENTS:
+                raise ProblemError.of("pieces", self.pieces, f"must be a tuple of 1 to {limits.SEGMENTS} step counts")
+            for count in self.pieces:
+                validation.integer("pieces", count, 1, limits.STEPS)
+            if sum(self.pieces) != self.steps:
+                raise ProblemError.of("pieces", self.pieces, f"must sum to steps = {self.steps}")
+            if self.segments > 1 and len(self.pieces) != self.segments:
+                raise ProblemError.of("pieces", self.pieces, f"must be one per segment ({self.segments})")
         if self.penalty_step is not None:
             validation.number("penalty_step", self.penalty_step, 1.0 + 1e-12, limits.PENALTY_STEP)
         if self.gamma > self.max_step:
@@ -154,6 +169,10 @@ class SolverSettings:
             if self.automatic:
                 for key in discretization.KEYS:
                     changes.setdefault(key, discretization.PINNED[key])
+        if "steps" in changes and "pieces" not in changes:
+            changes["pieces"] = None  # the new steps shared out evenly
+        elif changes.get("pieces") is not None and "steps" not in changes:
+            changes["steps"] = sum(changes["pieces"])  # (pieces are not a discretization key: no pin)
         return replace(self, **changes)
 
 

@@ -50,9 +50,11 @@ def solve_refining(problem: Problem, callback: Callable[[Iteration], object] | N
         if math.isfinite(missed) and missed > settings.tolerance:
             order = INTEGRATORS[settings.integrator].order
             factor = min(16.0, max(2.0, (missed / (REFINE_AIM * settings.tolerance)) ** (1.0 / order)))
-        refined = math.ceil(factor * settings.steps)
+        # (an automatic grid's pieces keep their proportions: the motion needs them)
+        pieces = None if settings.pieces is None else tuple(math.ceil(factor * n) for n in settings.pieces)
+        refined = math.ceil(factor * settings.steps) if pieces is None else sum(pieces)
         try:  # a grid beyond the steps or grid-table limits is not tried
-            finer = problem.with_settings(steps=refined, segments=1, automatic=settings.automatic)
+            finer = problem.with_settings(steps=refined, pieces=pieces, segments=1, automatic=settings.automatic)
             finer = finer.starting_from(result.lam, result.horizon)
         except ProblemError:
             break

@@ -44,8 +44,11 @@ def learned(settings, result: PlanResult):
     if not settings.automatic or result.problem is None:
         return settings
     segments = 1 if result.handed_over else settings.segments
-    steps = max(settings.steps, result.problem.settings.steps)
-    return settings.replace(steps=steps, segments=segments, automatic=True)
+    finer = result.problem.settings
+    if finer.steps <= settings.steps:
+        return settings.replace(segments=segments, automatic=True)
+    pieces = finer.pieces if finer.pieces is None or segments == 1 or len(finer.pieces) == segments else None
+    return settings.replace(steps=finer.steps, pieces=pieces, segments=segments, automatic=True)
 
 
 def plan(

@@ -15,6 +15,11 @@ At a solution the defects vanish and lambda alone is a plan; S = 1 is the paper'
 With a free horizon (:mod:`uaplan.horizon`) T is an unknown right after lambda,
 z = (lambda, T, s_1, ..., s_(S-1)): the nodes sit at fixed fractions of T, and every segment's
 sensitivities end with d/dT.
+
+Each segment is integrated in one or more *pieces* of equal length, each with its own steps
+(``settings.pieces``, the automatic grid that follows the motion: :mod:`uaplan.discretization`):
+one piece per segment, or, for single shooting, all of them chained, each from the last one's end,
+their sensitivities by the chain rule.
 """
 
 from __future__ import annotations
@@ -70,19 +75,37 @@ class ShootingMap:
         problem: The :class:`~uaplan.problem.Problem`; its ``settings.steps`` are shared out
             among the segments (at least one each).
         segments: Number S >= 1 of shooting segments.
-        steps: The steps on [0, T] instead of ``settings.steps`` (the automatic grid's check
-            integrates on a coarser one, :mod:`uaplan.discretization`).
+        steps: The steps on [0, T] instead of the settings' (the automatic grid's check
+            integrates on a coarser one, :mod:`uaplan.discretization`): a number, shared out
+            among the segments, or the steps of each piece.
     """
 
-    def __init__(self, problem, segments: int, steps: int | None = None):
+    def __init__(self, problem, segments: int, steps: int | tuple[int, ...] | None = None):
+        from .discretization import piece_steps
+
         validation.integer("segments", segments, 1, limits.SEGMENTS)
         self.problem = problem
         self.segments = int(segments)
         self.edges = np.linspace(0.0, problem.horizon, self.segments + 1)
+        if steps is None:
+            steps = piece_steps(problem.settings, self.segments)
+        elif not isinstance(steps, tuple):
+            steps = (max(1, math.ceil(int(steps) / self.segments)),) * self.segments
+        #: The steps of each piece (one piece per segment, or all on the one segment).
+        self.pieces: tuple[int, ...] = tuple(int(n) for n in steps)
+        if len(self.pieces) % self.segments or (self.segments > 1 and len(self.pieces) != self.segments):
+            raise ValueError(f"{len(self.pieces)} pieces must be one per segment or all on one, "
+                             f"not on {self.segments} segments")
         #: Steps on [0, T].
-        self.steps = int(problem.settings.steps if steps is None else steps)
-        steps = max(1, math.ceil(self.steps / self.segments))
-        self.maps = [problem.end_point_map(steps, a, b) for a, b in zip(self.edges[:-1], self.edges[1:])]
+        self.steps = sum(self.pieces)
+        per = len(self.pieces) // self.segments
+        #: Each segment's maps, in order: its pieces, or one map where they are even (the same grid).
+        self.maps = []
+        for i, (a, b) in enumerate(zip(self.edges[:-1], self.edges[1:])):
+            own = self.pieces[i * per:(i + 1) * per]
+            cuts = np.linspace(a, b, per + 1)
+            self.maps.append([problem.end_point_map(sum(own), a, b)] if len(set(own)) == 1 else
+                             [problem.end_point_map(n, c, d) for n, c, d in zip(own, cuts[:-1], cuts[1:])])
         self.n = problem.robot.state_dim
         #: Length of the plan's part of z: lambda, and T with a free horizon.
         self.parameter_size = problem.plan_size
@@ -135,21 +158,17 @@ class ShootingMap:
         lam, horizon = self.problem.split_plan(plan)
         free = None if self.problem.free_horizon is None else horizon
         s, n, S = self.parameter_size, self.n, self.segments
-        parts = [m(lam, jacobian=jacobian, x0=x0, state_sensitivity=jacobian and i > 0, horizon=free)
-                 for i, (m, x0) in enumerate(zip(self.maps, nodes))]
+        parts = [chained(pieces, lam, x0, jacobian, jacobian and i > 0, free)
+                 for i, (pieces, x0) in enumerate(zip(self.maps, nodes))]
         defects = np.concatenate([parts[i].final_state - nodes[i + 1] for i in range(S - 1)]) if S > 1 else np.zeros(0)
-        joined = parts[0] if S == 1 else Trajectory(  # single shooting: the one segment is the motion
-            np.concatenate([parts[0].t] + [p.t[1:] for p in parts[1:]]),
-            np.concatenate([parts[0].x] + [p.x[1:] for p in parts[1:]]),
-            np.concatenate([parts[0].u] + [p.u[1:] for p in parts[1:]]),
-            sum(p.penalty for p in parts), sum(p.costs for p in parts),
-        )
-        penalty, costs = joined.penalty, joined.costs
+        motion = parts[0] if S == 1 else joined(parts)  # single shooting: the one segment is the motion
+        penalty, costs = motion.penalty, motion.costs
         if not jacobian:
-            return ShootingEvaluation(defects, parts[-1].final_state, penalty, costs, joined)
+            return ShootingEvaluation(defects, parts[-1].final_state, penalty, costs, motion)
         rows = np.zeros((n * S, self.size))  # d x_i(t_i) / dz, segment by segment
         dpen, dcost = np.zeros(self.size), np.zeros((costs.size, self.size))
         for i, part in enumerate(parts):
+            assert part.jacobian is not None and part.penalty_gradient is not None and part.cost_gradients is not None
             block = slice(i * n, (i + 1) * n)
             if i == 0:  # from the fixed x0: lambda only
                 rows[block, :s] = part.jacobian
@@ -166,5 +185,55 @@ class ShootingMap:
         defect_jacobian = rows[: n * (S - 1)].copy()
         for i in range(S - 1):  # - s_(i+1) in defect i
             defect_jacobian[i * n:(i + 1) * n, s + i * n: s + (i + 1) * n] -= np.eye(n)
-        return ShootingEvaluation(defects, parts[-1].final_state, penalty, costs, joined,
+        return ShootingEvaluation(defects, parts[-1].final_state, penalty, costs, motion,
                                   defect_jacobian, rows[n * (S - 1):], dpen, dcost)
+
+
+def chained(maps, lam: np.ndarray, x0: np.ndarray, jacobian: bool, state_sensitivity: bool,
+            horizon: float | None) -> Trajectory:
+    """A segment integrated piece by piece, each piece from the last one's end state: one
+    :class:`Trajectory` as the single map on the segment returns it (its grids joined, the
+    penalty and costs summed), its sensitivities by the chain rule,
+    d x_k / d(.) = A_k d x_(k-1) / d(.) + B_k on the plan's columns, with (A_k, B_k) the
+    piece's d x_k / d(x_(k-1), plan)."""
+    if len(maps) == 1:
+        return maps[0](lam, jacobian=jacobian, x0=x0, state_sensitivity=state_sensitivity, horizon=horizon)
+    n = len(x0)
+    parts: list[Trajectory] = []
+    J: np.ndarray | None = None
+    dpen: np.ndarray | None = None
+    dcost: np.ndarray | None = None
+    x = x0
+    for k, m in enumerate(maps):
+        part = m(lam, jacobian=jacobian, x0=x, state_sensitivity=jacobian and (k > 0 or state_sensitivity),
+                 horizon=horizon)
+        parts.append(part)
+        x = part.final_state
+        if not jacobian:
+            continue
+        assert part.jacobian is not None and part.penalty_gradient is not None and part.cost_gradients is not None
+        if J is None:  # the first piece: its own columns
+            J, dpen, dcost = part.jacobian, part.penalty_gradient, part.cost_gradients
+            continue
+        assert dpen is not None and dcost is not None
+        A, B = part.jacobian[:, :n], part.jacobian[:, n:]
+        plan = slice(J.shape[1] - B.shape[1], None)  # the plan's columns come last
+        dpen = dpen + part.penalty_gradient[:n] @ J
+        dpen[plan] += part.penalty_gradient[n:]
+        dcost = dcost + part.cost_gradients[:, :n] @ J
+        dcost[:, plan] += part.cost_gradients[:, n:]
+        J = A @ J
+        J[:, plan] += B
+    return joined(parts, J, dpen, dcost)
+
+
+def joined(parts: list[Trajectory], jacobian: np.ndarray | None = None, penalty_gradient: np.ndarray | None = None,
+           cost_gradients: np.ndarray | None = None) -> Trajectory:
+    """Consecutive trajectories as one: their grids joined (each one's first point dropped after
+    the first: its predecessor's last, or on multiple shooting its node), penalties and costs
+    summed, with the given sensitivities."""
+    return Trajectory(np.concatenate([parts[0].t] + [p.t[1:] for p in parts[1:]]),
+                      np.concatenate([parts[0].x] + [p.x[1:] for p in parts[1:]]),
+                      np.concatenate([parts[0].u] + [p.u[1:] for p in parts[1:]]),
+                      float(sum(p.penalty for p in parts)), np.sum([p.costs for p in parts], axis=0),
+                      jacobian, penalty_gradient, cost_gradients)
