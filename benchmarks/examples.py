@@ -83,7 +83,9 @@ def defaults(tasks: list[str], repeats: int) -> None:
 
         def grid(result) -> str:
             s = result.problem.settings
-            return f"{s.integrator} x {s.steps}" + (f" x {s.segments}" if s.segments > 1 else "")
+            uneven = s.pieces is not None and len(set(s.pieces)) > 1
+            return (f"{s.integrator} x {s.steps}" + (f" ({'+'.join(map(str, s.pieces))})" if uneven else "")
+                    + (f" x {s.segments}" if s.segments > 1 else ""))
         flag = lambda r: "" if r.success else f" {r.status.value}"  # noqa: E731
         print(f"{name:28s} {grid(tuned) + flag(tuned):22s} {tuned.total_iterations:5d} {t:9.3f}   "
               f"{grid(auto) + flag(auto):32s} {auto.total_iterations:5d} {a:9.3f} {a / t:6.2f}", flush=True)
