@@ -9,6 +9,7 @@ from typing import Any, Callable
 
 import numpy as np
 
+from .discretization import piece_steps
 from .errors import ProblemError
 from .integrators import INTEGRATORS
 from .iteration import Iteration
@@ -51,7 +52,7 @@ def solve_refining(problem: Problem, callback: Callable[[Iteration], object] | N
             order = INTEGRATORS[settings.integrator].order
             factor = min(16.0, max(2.0, (missed / (REFINE_AIM * settings.tolerance)) ** (1.0 / order)))
         # (an automatic grid's pieces keep their proportions: the motion needs them)
-        pieces = None if settings.pieces is None else tuple(math.ceil(factor * n) for n in settings.pieces)
+        pieces = tuple(math.ceil(factor * n) for n in piece_steps(settings, 1)) if settings.automatic else None
         refined = math.ceil(factor * settings.steps) if pieces is None else sum(pieces)
         try:  # a grid beyond the steps or grid-table limits is not tried
             finer = problem.with_settings(steps=refined, pieces=pieces, segments=1, automatic=settings.automatic)
