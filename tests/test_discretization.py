@@ -273,3 +273,23 @@ def test_the_next_initial_guess_keeps_what_the_last_one_learned():
     assert result.success and result.attempts == pinned.attempts == 2
     assert result.problem.settings.segments == 1 and result.problem.settings.automatic
     assert result.iterations == pinned.iterations
+
+
+def test_the_next_initial_guess_starts_on_the_pieces_the_last_one_grew_to():
+    """restarts.learned on an uneven automatic grid: the pieces carry over (single shooting after
+    a hand-over); a coarser or pinned grid teaches nothing."""
+    from types import SimpleNamespace
+
+    from uaplan.restarts import learned
+
+    start = SolverSettings()
+    grown = SolverSettings(pieces=(10, 10, 20, 40), automatic=True)
+    assert grown.steps == 80 and grown.segments == 4
+    result = SimpleNamespace(problem=SimpleNamespace(settings=grown), handed_over=True)
+    after = learned(start, result)
+    assert (after.pieces, after.steps, after.segments, after.automatic) == ((10, 10, 20, 40), 80, 1, True)
+    result.handed_over = False
+    assert learned(start, result).pieces == (10, 10, 20, 40) and learned(start, result).segments == 4
+    assert learned(grown, SimpleNamespace(problem=SimpleNamespace(settings=start), handed_over=False)) == grown
+    pinned = SolverSettings(steps=100)
+    assert learned(pinned, result) is pinned

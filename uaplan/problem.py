@@ -76,7 +76,8 @@ class SolverSettings:
             (:attr:`obstacle_stages` is the number planned).
         pieces: The automatic grid that follows the motion: the steps of each of equal-length
             pieces of [0, T] (they sum to ``steps``; one piece per segment, or all chained on
-            single shooting).  None (the default) shares ``steps`` out evenly
+            single shooting; without ``steps``, their sum is the steps).  None (the default)
+            shares ``steps`` out evenly
             (:func:`uaplan.discretization.piece_steps`).  The automatic grid's check sets it
             (:mod:`uaplan.discretization`); :meth:`replace` with ``steps`` alone drops it.
         automatic: Whether uaplan chooses the discretization (:mod:`uaplan.discretization`), and
@@ -114,6 +115,9 @@ class SolverSettings:
         if not isinstance(automatic, bool):
             raise ProblemError.of("automatic", automatic, "must be True or False")
         defaults = discretization.AUTOMATIC if automatic else discretization.PINNED
+        if self.steps is None and isinstance(self.pieces, tuple) and self.pieces and \
+                all(isinstance(n, int) and not isinstance(n, bool) for n in self.pieces):
+            object.__setattr__(self, "steps", sum(self.pieces))  # (the pieces' steps: not a pin)
         for key in discretization.KEYS:
             if getattr(self, key) is None:
                 object.__setattr__(self, key, defaults[key])
