@@ -96,8 +96,12 @@ def piece_steps(settings, segments: int) -> tuple[int, ...]:
     automatic single shooting over ``PIECES`` pieces (the grid the check can grow piece by piece)."""
     if settings.pieces is not None:
         return tuple(settings.pieces)
-    count = segments if segments > 1 or not settings.automatic else PIECES
-    return (max(1, math.ceil(settings.steps / count)),) * count
+    return even_pieces(settings.steps, segments if segments > 1 or not settings.automatic else PIECES)
+
+
+def even_pieces(steps: int, count: int) -> tuple[int, ...]:
+    """``steps`` shared out evenly over ``count`` pieces, rounded up (at least one each)."""
+    return (max(1, math.ceil(steps / count)),) * count
 
 
 def describe(settings) -> str:

@@ -24,7 +24,6 @@ their sensitivities by the chain rule.
 
 from __future__ import annotations
 
-import math
 from typing import NamedTuple
 
 import numpy as np
@@ -81,7 +80,7 @@ class ShootingMap:
     """
 
     def __init__(self, problem, segments: int, steps: int | tuple[int, ...] | None = None):
-        from .discretization import piece_steps
+        from .discretization import even_pieces, piece_steps
 
         validation.integer("segments", segments, 1, limits.SEGMENTS)
         self.problem = problem
@@ -90,7 +89,7 @@ class ShootingMap:
         if steps is None:
             steps = piece_steps(problem.settings, self.segments)
         elif not isinstance(steps, tuple):
-            steps = (max(1, math.ceil(int(steps) / self.segments)),) * self.segments
+            steps = even_pieces(int(steps), self.segments)
         #: The steps of each piece (one piece per segment, or all on the one segment).
         self.pieces: tuple[int, ...] = tuple(int(n) for n in steps)
         if len(self.pieces) % self.segments or (self.segments > 1 and len(self.pieces) != self.segments):
