@@ -171,6 +171,12 @@ def test_the_check_estimates_the_grids_own_error_and_asks_for_the_steps_it_needs
             assert growth[int(np.argmax(local))] == max(growth)  # the roughest piece grows most
             predicted = sum(share * estimate / f ** 8 for share, f in zip(local / local.sum(), growth))
             assert predicted <= aim * (1 + 1e-9) or 16.0 in growth, (steps, growth, predicted)
+            # each piece grows just enough for its share of the estimate to meet a quarter of the aim
+            for share, f in zip(local / local.sum(), growth):
+                shortfall = share * estimate / (aim / 4)
+                assert f == (1.0 if shortfall <= 1.0 else pytest.approx(min(16.0, max(2.0, shortfall ** 0.125))))
+            if steps >= 300:  # there the error is the violent end's: only the last piece grows
+                assert growth[:3] == (1.0, 1.0, 1.0) and growth[3] >= 2.0, (steps, growth)
         else:
             assert growth is None
 
