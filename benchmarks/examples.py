@@ -8,8 +8,7 @@ examples/obstacles/*.yaml; the obstacle tasks take 5-260 s a plan).  Iterations 
 all, every attempt and obstacle-growth stage (ms/iter is the kept plan's own).  ``--defaults``
 plans every task twice per repeat, interleaved: with its own settings ("tuned") and with its
 discretization keys (integrator, steps, segments, kernel) removed, uaplan's own choice; it prints
-both medians and their ratio.  Speed targets are shown
-here, never asserted in tests.
+both medians and their ratio.  Speed targets are shown here, never asserted in tests.
 """
 
 from __future__ import annotations
@@ -83,8 +82,7 @@ def defaults(tasks: list[str], repeats: int) -> None:
 
         def grid(result) -> str:
             s = result.problem.settings
-            uneven = s.pieces is not None and len(set(s.pieces)) > 1
-            return (f"{s.integrator} x {s.steps}" + (f" ({'+'.join(map(str, s.pieces))})" if uneven else "")
+            return (f"{s.integrator} x {s.steps}{uaplan.discretization.uneven(s)}"
                     + (f" x {s.segments}" if s.segments > 1 else ""))
         flag = lambda r: "" if r.success else f" {r.status.value}"  # noqa: E731
         print(f"{name:28s} {grid(tuned) + flag(tuned):22s} {tuned.total_iterations:5d} {t:9.3f}   "

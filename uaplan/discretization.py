@@ -108,10 +108,14 @@ def describe(settings) -> str:
     """The discretization in words, e.g. ``rk8 x 40 steps, 4 segments (automatic)``, with an
     uneven grid's pieces: ``rk8 x 408 steps (60+60+60+228), single shooting (automatic)``."""
     segments = "single shooting" if settings.segments == 1 else f"{settings.segments} segments"
-    pieces = settings.pieces
-    uneven = f" ({'+'.join(str(n) for n in pieces)})" if pieces is not None and len(set(pieces)) > 1 else ""
-    return (f"{settings.integrator} x {settings.steps} steps{uneven}, {segments}"
+    return (f"{settings.integrator} x {settings.steps} steps{uneven(settings)}, {segments}"
             + (" (automatic)" if settings.automatic else ""))
+
+
+def uneven(settings) -> str:
+    """An uneven grid's pieces, `` (72+74+92+288)``; empty for an even one."""
+    pieces = settings.pieces
+    return f" ({'+'.join(str(n) for n in pieces)})" if pieces is not None and len(set(pieces)) > 1 else ""
 
 
 class GridCheck:
