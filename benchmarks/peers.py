@@ -251,7 +251,7 @@ np.save(c["out"], np.array(solution["x"][-N:]).ravel())
 """
 
 #: ``uaplan solve`` as the console script runs it.
-UAPLAN_CLI = "import sys; from uaplan.cli import main; sys.exit(main())"
+UAPLAN_CLI = "from uaplan.cli import console; console()"
 
 
 def _wall(command: list[str]) -> tuple[float, int]:

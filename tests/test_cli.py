@@ -2,11 +2,15 @@
 
 import os
 import shutil
+import subprocess
+import sys
+import tomllib
 
 import numpy as np
 import pytest
 import yaml
 
+from uaplan import load_result
 from uaplan.cli import main
 from uaplan.result import RESULT_SAMPLES
 from conftest import EXAMPLES, URDF
@@ -94,6 +98,28 @@ def test_missing_task_file_exits_two(tmp_path, capsys):
 
 def test_console_script_is_installed():
     assert shutil.which("uaplan") is not None, "pip install . registers the uaplan command"
+    with open(os.path.join(os.path.dirname(EXAMPLES), "pyproject.toml"), "rb") as f:
+        assert tomllib.load(f)["project"]["scripts"] == {"uaplan": "uaplan.cli:console"}
+
+
+@pytest.mark.parametrize("task, code", [("pr_frictionless.yaml", 0), ("missing.yaml", 2)])
+def test_the_console_exits_with_mains_code_after_the_exit_handlers_with_the_collector_frozen(tmp_path, task, code):
+    """``console`` freezes the collector and then exits normally: an ``atexit`` handler still runs
+    (and sees the freeze), the result is complete, and a refused task still exits 2."""
+    script = ("import atexit, gc, sys\n"
+              "atexit.register(lambda: print('at exit, frozen:', gc.get_freeze_count() > 0))\n"
+              f"sys.argv = ['uaplan', 'solve', {os.path.join(EXAMPLES, task)!r}, '-o', 'r.npz', '--quiet']\n"
+              "from uaplan.cli import console\n"
+              "console()\n"
+              "print('not reached')")
+    run = subprocess.run([sys.executable, "-c", script], capture_output=True, text=True, cwd=tmp_path, timeout=300)
+    assert run.returncode == code, run.stderr
+    assert run.stdout.rstrip().endswith("at exit, frozen: True") and "not reached" not in run.stdout
+    if code == 0:
+        assert "result written to r.npz" in run.stdout
+        assert load_result(str(tmp_path / "r.npz")).success
+    else:
+        assert "task file does not exist" in run.stderr and os.listdir(tmp_path) == []
 
 
 def test_check_reports_robot_layout_bounds_and_gram_rank(capsys):

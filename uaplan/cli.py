@@ -16,6 +16,7 @@ verified, the result is still written and marked unsuccessful; ``check``: a prob
 from __future__ import annotations
 
 import argparse
+import gc
 import math
 import os
 import signal
@@ -688,5 +689,21 @@ def main(argv: Sequence[str] | None = None) -> int:
             signal.signal(signal.SIGTERM, previous)
 
 
+def console() -> None:
+    """The ``uaplan`` program: :func:`main` on ``sys.argv``, then the exit with its code.
+
+    Before the exit, every object still alive is moved out of the garbage collector's reach
+    (:func:`gc.freeze`): the interpreter's shutdown would otherwise walk everything numpy,
+    Pinocchio and uaplan made, about 45 ms of a 0.5 s ``uaplan solve`` (benchmarks/README.md).
+    The shutdown still runs every ``atexit`` handler, flushes the standard streams and joins the
+    threads; what it skips is finalizing objects that only a reference cycle keeps, and uaplan
+    closes (and syncs) every file it writes before :func:`main` returns.  :func:`main` itself does
+    not freeze: a program that calls it, a test suite among them, keeps its collector.
+    """
+    code = main()
+    gc.freeze()
+    sys.exit(code)
+
+
 if __name__ == "__main__":  # pragma: no cover
-    sys.exit(main())
+    console()
