@@ -20,7 +20,8 @@ NOT_AT_IMPORT = ("numpy", "pinocchio", "scipy", "matplotlib", "meshcat", "yaml",
 #: default dense re-simulation).
 NOT_IN_SOLVE = ("scipy", "matplotlib", "meshcat", "trimesh", "yourdfpy", "uaplan.plots", "uaplan.playback",
                 "uaplan.closed_loop", "uaplan.identification",
-                "numpy.ma", "numpy.random")  # (70 and 27 ms: np.unique and a seeded generator pulled them in)
+                "numpy.ma", "numpy.random",  # (70 and 27 ms: np.unique and a seeded generator pulled them in)
+                "statistics", "difflib")  # (8 and 2 ms: the crawl rule's median, a message's suggestion)
 
 
 def _modules(code: str, cwd) -> list[str]:

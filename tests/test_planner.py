@@ -5,13 +5,14 @@ Every plan is judged by the dense DOP853 re-simulation, not by the planner's own
 
 import math
 import os
+import statistics
 from dataclasses import replace
 
 import numpy as np
 import pytest
 
 from uaplan import Bound, FourierBasis, Problem, Robot, SolverSettings, Status, load_task, plan
-from uaplan.planner import ImbalancedJacobianPlanner
+from uaplan.planner import ImbalancedJacobianPlanner, median
 from conftest import EXAMPLES, URDF, pr_robot, rr_robot
 
 # iteration bounds: measured counts with headroom, so a regression in the step control shows
@@ -221,3 +222,13 @@ def test_a_step_asks_the_penalty_to_fall_by_at_most_penalty_step():
     np.testing.assert_allclose(J @ d, -capped, atol=1e-8 * np.abs(capped).max())
     uncapped = ImbalancedJacobianPlanner(problem.with_settings(penalty_step=None))
     np.testing.assert_allclose(J @ uncapped.direction(J, far), -far, atol=1e-8 * np.abs(far).max())
+
+
+def test_the_crawl_rules_median_is_the_stdlibs():
+    rng = np.random.default_rng(5)
+    for n in range(1, 12):
+        values = list(rng.choice([1e-4, 0.5, 1.0, 2.0], n)) if n % 3 == 0 else list(rng.normal(size=n))
+        assert median(iter(values)) == statistics.median(values)
+    assert median([3, 1, 2, 4]) == 2.5 and isinstance(median([1, 2]), float)
+    with pytest.raises(ValueError):
+        median([])

@@ -58,9 +58,8 @@ end point in every direction, and (19) has no direction to offer.
 from __future__ import annotations
 
 import math
-import statistics
 import time
-from typing import Callable
+from typing import Callable, Iterable
 
 import numpy as np
 
@@ -85,6 +84,16 @@ ROW_ACTIVATION = 1e-2
 PROGRESS = 1e-3
 #: Singular values of J below this fraction of the largest are discarded.
 RCOND = 1e-13
+
+
+def median(values: Iterable[float]) -> float:
+    """The median of ``values``, as :func:`statistics.median` computes it (the module costs a
+    solve 8 ms of import, through fractions and decimal; ``np.median`` imports numpy.ma)."""
+    ordered = sorted(values)
+    if not ordered:
+        raise ValueError("the median of no values")
+    half = len(ordered) // 2
+    return float(ordered[half]) if len(ordered) % 2 else 0.5 * (float(ordered[half - 1]) + float(ordered[half]))
 
 
 def _least_squares(J: np.ndarray, rhs: np.ndarray) -> np.ndarray:
@@ -251,9 +260,8 @@ class ImbalancedJacobianPlanner:
                 return Status.CONVERGED, z, evaluation
             if patience is not None and progressed >= patience:
                 return Status.STALLED, z, evaluation
-            # (the stdlib's median: np.median imports numpy.ma)
             if crawl is not None and taken >= crawl[0] and \
-                    statistics.median(factor for _, factor, _ in history[-crawl[0]:]) < crawl[1]:
+                    median(factor for _, factor, _ in history[-crawl[0]:]) < crawl[1]:
                 return Status.STALLED, z, evaluation
             J = self.jacobian(evaluation)
             d = self.direction(J, e, z)

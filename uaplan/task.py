@@ -8,7 +8,6 @@ value.  See the README for the format; numbers may be written as ``pi`` expressi
 from __future__ import annotations
 
 import ast
-import difflib
 import math
 import operator
 import os
@@ -117,6 +116,8 @@ def parse_number(value: Any, key: str) -> float:
 def _name(value: Any, key: str, choices, what: str | None = None) -> str:
     """One of the names ``choices`` (a list, a number or a mapping is refused as such)."""
     if not isinstance(value, str) or value not in choices:
+        import difflib  # only for the message (2 ms of a solve's import otherwise)
+
         close = difflib.get_close_matches(value, list(choices), n=1) if isinstance(value, str) else []
         hint = f"; did you mean {close[0]!r}?" if close else ""
         reason = f"must be one of {', '.join(choices)}" if what is None else f"{what} (available: {', '.join(choices)})"
@@ -152,6 +153,8 @@ def _mapping(value: Any, key: str, allowed: tuple[str, ...] | None = None) -> Ma
     if allowed is not None:
         for k in value:
             if k not in allowed:
+                import difflib
+
                 close = difflib.get_close_matches(str(k), allowed, n=1)
                 hint = f"; did you mean {close[0]!r}?" if close else ""
                 prefix = f"{key}." if key else ""
@@ -187,10 +190,11 @@ class Task:
 
 
 def _yaml_loader():
-    """PyYAML's safe loader that refuses a key given twice in one mapping (PyYAML keeps the last)."""
+    """PyYAML's safe loader that refuses a key given twice in one mapping (PyYAML keeps the last),
+    on libyaml's parser where PyYAML was built with it (a task file in 1 ms instead of 15)."""
     import yaml
 
-    class Loader(yaml.SafeLoader):
+    class Loader(getattr(yaml, "CSafeLoader", yaml.SafeLoader)):
         def construct_mapping(self, node, deep=False):
             seen = {}
             for key_node, _ in node.value:
