@@ -125,3 +125,25 @@ def test_unparsable_urdf_and_yaml(tmp_path, capsys):
         err = capsys.readouterr().err
         assert path in err and fragment in err and "Traceback" not in err
     assert sorted(os.listdir(tmp_path)) == ["bad.yaml", "broken.urdf", "task.yaml"]
+
+
+
+@pytest.mark.parametrize("libyaml", [True, False])
+def test_every_example_reads_the_same_on_libyamls_parser_and_on_pyyamls(monkeypatch, tmp_path, libyaml):
+    """The task reader takes libyaml's parser where PyYAML has it: the same data as PyYAML's own
+    safe loader, and a key given twice refused on either."""
+    from uaplan.task import _yaml_loader, read_yaml
+
+    assert yaml.__with_libyaml__, "the wheel this suite runs on has libyaml; both paths are then tested"
+    if not libyaml:
+        monkeypatch.delattr(yaml, "CSafeLoader")
+    assert issubclass(_yaml_loader(), yaml.CParser if libyaml else yaml.reader.Reader)
+    for name in sorted(os.listdir(EXAMPLES)):
+        if name.endswith(".yaml"):
+            path = os.path.join(EXAMPLES, name)
+            with open(path) as f:
+                assert read_yaml(path) == yaml.load(f, Loader=yaml.SafeLoader), name
+    twice = tmp_path / "twice.yaml"
+    twice.write_text("horizon: 1\nstart: {}\nhorizon: 2\n")
+    with pytest.raises(TaskError, match="found the key 'horizon' twice"):
+        read_yaml(str(twice))
