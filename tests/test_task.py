@@ -137,7 +137,7 @@ def test_every_example_reads_the_same_on_libyamls_parser_and_on_pyyamls(monkeypa
     assert yaml.__with_libyaml__, "the wheel this suite runs on has libyaml; both paths are then tested"
     if not libyaml:
         monkeypatch.delattr(yaml, "CSafeLoader")
-    assert issubclass(_yaml_loader(), yaml.CParser if libyaml else yaml.reader.Reader)
+    assert issubclass(_yaml_loader(), yaml.cyaml.CParser if libyaml else yaml.reader.Reader)
     for name in sorted(os.listdir(EXAMPLES)):
         if name.endswith(".yaml"):
             path = os.path.join(EXAMPLES, name)
