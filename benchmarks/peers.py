@@ -9,7 +9,10 @@
 ``--whole-process`` times what a user waits for, each run a fresh interpreter: ``uaplan solve``
 on the defaults task (imports, model, solve, its own verification) against a whole CasADi +
 IPOPT script (imports casadi and numpy only, builds the NLP, solves); the answers are then
-checked by the shared checker, outside the timing.
+checked by the shared checker, outside the timing.  Run it as a user installs uaplan (a fresh
+virtual environment, ``pip install ".[bench]"``, from outside the checkout): an editable
+install's import finder costs every process of both tools, and a run inside the checkout imports
+the checkout's ``uaplan`` in the timed processes.
 
 Every tool's answer is judged by one shared checker: the control it returns is applied to the same
 Pinocchio model (uaplan's control system, PFL of M and N) and re-simulated with scipy's DOP853 at
