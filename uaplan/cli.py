@@ -22,7 +22,7 @@ import os
 import signal
 import sys
 import threading
-from typing import TYPE_CHECKING, Sequence
+from typing import TYPE_CHECKING, NoReturn, Sequence
 
 from . import __version__
 from . import limits
@@ -689,7 +689,7 @@ def main(argv: Sequence[str] | None = None) -> int:
             signal.signal(signal.SIGTERM, previous)
 
 
-def console() -> None:
+def console() -> NoReturn:
     """The ``uaplan`` program: :func:`main` on ``sys.argv``, then the exit with its code.
 
     Before the exit, every object still alive is moved out of the garbage collector's reach
