@@ -127,7 +127,6 @@ def test_unparsable_urdf_and_yaml(tmp_path, capsys):
     assert sorted(os.listdir(tmp_path)) == ["bad.yaml", "broken.urdf", "task.yaml"]
 
 
-
 @pytest.mark.parametrize("libyaml", [True, False])
 def test_every_example_reads_the_same_on_libyamls_parser_and_on_pyyamls(monkeypatch, tmp_path, libyaml):
     """The task reader takes libyaml's parser where PyYAML has it: the same data as PyYAML's own
