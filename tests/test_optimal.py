@@ -12,7 +12,7 @@ import pytest
 
 import uaplan
 from uaplan import ControlEffort, EndPointMap, FourierBasis, Penalty, StateSquared, TorqueEffort
-from uaplan.integrators import RK4
+from uaplan.integrators import INTEGRATORS, RK4
 from uaplan.objective import Objective, effort_gram
 from uaplan.optimality import optimize
 from uaplan.result import Status
@@ -333,3 +333,25 @@ def test_minimum_torque_lowers_the_integral_and_the_peak_and_matches_an_independ
     assert reference.success, reference.message
     assert uaplan.verify(problem, reference.x).bounds_held  # the bounds do not bind at that optimum
     assert optimal.cost == pytest.approx(reference.fun, rel=1e-3)
+
+
+def test_the_initial_hessian_is_the_effort_hessian_of_an_uneven_grid_in_pieces(rng):
+    """On the automatic grid's uneven pieces, the control effort's Hessian is summed over the
+    pieces: it equals finite differences of the gradient the chained map itself computes, which
+    the same steps spread evenly would not."""
+    from uaplan.optimality import Model, initial_hessian
+    from uaplan.problem import OBJECTIVE
+    from uaplan.shooting import ShootingMap
+
+    problem = _paper("pr_min_effort", pieces=(4, 24, 8, 12), segments=1, automatic=True)
+    (weight, cost), = problem.objective.terms
+    assert isinstance(cost, ControlEffort) and problem.settings.steps == 48
+    row = OBJECTIVE.start
+    chained = ShootingMap(problem, 1)
+    lam = problem.initial + 0.1 * rng.normal(size=problem.initial.size)
+    H = initial_hessian(problem, lam, Model(np.zeros(0), np.zeros((0, lam.size)), -np.inf, None, 0.0,
+                                            np.zeros(lam.size)))
+    exact = finite_difference(lambda v: weight * chained(v, jacobian=True).cost_gradients[row], lam, h=1e-5)
+    np.testing.assert_allclose(H, exact, rtol=0, atol=1e-6 * np.abs(exact).max())
+    even = weight * effort_gram(problem.basis, 48, INTEGRATORS[problem.settings.integrator], np.ones(problem.robot.m))
+    assert np.abs(even - exact).max() > 1e-4 * np.abs(exact).max()  # 100 times the tolerance: not the even grid
