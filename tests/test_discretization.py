@@ -299,3 +299,42 @@ def test_the_next_initial_guess_starts_on_the_pieces_the_last_one_grew_to():
     assert learned(grown, SimpleNamespace(problem=SimpleNamespace(settings=start), handed_over=False)) == grown
     pinned = SolverSettings(steps=100)
     assert learned(pinned, result) is pinned
+
+
+def test_refinement_grows_an_automatic_grids_pieces_in_proportion(monkeypatch):
+    """A plan that converges on the automatic grid but misses in the dense re-simulation is
+    refined on single shooting with every piece grown by the same factor, the order's
+    (missed / (REFINE_AIM tolerance))^(1/p): the uneven shape the motion grew stays."""
+    import math
+    from types import SimpleNamespace
+
+    from uaplan import refinement
+    from uaplan.integrators import INTEGRATORS
+    from uaplan.result import Status
+
+    problem = load_task(os.path.join(EXAMPLES, "pr_frictionless.yaml")).problem.with_settings(
+        integrator=None, steps=None, segments=4, kernel=None, automatic=True, pieces=(10, 10, 20, 40))
+    assert problem.settings.steps == 80 and problem.settings.automatic
+    missed, planned = 1e-3, []
+
+    class Refined(Exception):
+        pass
+
+    class StandIn:
+        def __init__(self, problem, callback=None):
+            planned.append(problem.settings)
+            if len(planned) > 1:
+                raise Refined
+
+        def solve(self):
+            return SimpleNamespace(status=Status.UNVERIFIED, verification=SimpleNamespace(terminal_error=missed),
+                                   error_norms=np.ones(2), step_sizes=np.ones(2), costs=np.zeros((2, 1)),
+                                   elapsed=0.0, lam=problem.initial, horizon=problem.horizon)
+
+    monkeypatch.setattr(refinement, "ImbalancedJacobianPlanner", StandIn)
+    with pytest.raises(Refined):
+        refinement.solve_refining(problem)
+    factor = (missed / (refinement.REFINE_AIM * problem.settings.tolerance)) ** (1 / INTEGRATORS["rk8"].order)
+    finer = planned[1]
+    assert 2.0 < factor < 16.0 and finer.pieces == tuple(math.ceil(factor * n) for n in (10, 10, 20, 40))
+    assert (finer.steps, finer.segments, finer.automatic) == (sum(finer.pieces), 1, True)
