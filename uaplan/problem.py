@@ -79,7 +79,9 @@ class SolverSettings:
             single shooting; without ``steps``, their sum is the steps).  None (the default)
             shares ``steps`` out evenly
             (:func:`uaplan.discretization.piece_steps`).  The automatic grid's check sets it
-            (:mod:`uaplan.discretization`); :meth:`replace` with ``steps`` alone drops it.
+            (:mod:`uaplan.discretization`); :meth:`replace` with ``steps`` alone drops it, and so
+            does a :class:`Problem` whose automatic grid starts finer than the pieces' sum
+            (:func:`uaplan.discretization.automatic_steps`: it starts on that grid, even).
         automatic: Whether uaplan chooses the discretization (:mod:`uaplan.discretization`), and
             with it the obstacle growth where ``grow_obstacles`` is not given.  By default True
             exactly when none of ``integrator``, ``steps``, ``segments``, ``kernel`` is given:
