@@ -181,6 +181,31 @@ def test_the_check_estimates_the_grids_own_error_and_asks_for_the_steps_it_needs
             assert growth is None
 
 
+def test_a_grid_found_too_coarse_grows_until_the_check_passes_where_it_failed():
+    """At the acrobot's plan, 40 automatic steps are far too coarse, and the one growth the check
+    asks for there is not enough for the check itself (the estimate of a grid far from its
+    asymptotic regime understates its error): the planner's check grows on, by forward passes at
+    the same point, until the check passes there, so that no Jacobian is integrated on a grid the
+    check refuses.  The grid it ends on is fine by the dense re-simulation's end point too."""
+    import math
+
+    task = load_task(os.path.join(EXAMPLES, "acrobot_swing_up.yaml"))
+    lam = plan(task.problem).lam
+    dense = verify(task.problem, lam).x[-1]
+    planner = ImbalancedJacobianPlanner(task.problem.with_settings(steps=40, automatic=True))
+    coarse = planner.end_point_map
+    once = GridCheck(planner).growth(coarse, lam, coarse(lam))
+    assert once is not None
+    grown_once = ShootingMap(planner.problem.with_settings(
+        pieces=tuple(math.ceil(f * n) for f, n in zip(once, coarse.pieces)), automatic=True), 1)
+    assert GridCheck(planner).growth(grown_once, lam, grown_once(lam)) is not None  # one growth: not enough
+    finer = planner.check_grid(coarse, lam, coarse(lam))
+    assert finer is planner.end_point_map and finer.pieces == planner.settings.pieces
+    assert sum(finer.pieces) > sum(grown_once.pieces)
+    assert GridCheck(planner).growth(finer, lam, finer(lam)) is None
+    assert np.linalg.norm(finer(lam).final_state - dense) < 0.1 * task.problem.settings.tolerance
+
+
 def test_a_pinned_grid_is_never_checked_or_refined_mid_run():
     problem = load_task(os.path.join(EXAMPLES, "acrobot_swing_up.yaml")).problem.with_settings(steps=100)
     steps = set()

@@ -16,7 +16,8 @@ the shipped examples (benchmarks/README.md, "Fast by default"):
   Gauss-Newton one (after a full step the iterate is in the quadratic phase, its motion
   settling): the grid's own error is estimated from a forward pass on a grid half as fine;
   where it exceeds ``AIM`` of the tolerance, or a control bound is crossed between the grid's
-  points, the steps grow as the order predicts and the iteration goes back to the last iterate
+  points, the steps grow as the order predicts, the finer grid is checked again at the same
+  point until it passes (forward passes only), and the iteration goes back to the last iterate
   the grid was fine for, on the finer grid (a step computed on a grid too coarse for its motion
   is not one to continue from).  The grid follows the motion in time too: it is cut into
   ``PIECES`` equal-length pieces (one per segment; on single shooting chained), each with its own

@@ -141,9 +141,24 @@ class ImbalancedJacobianPlanner:
     def check_grid(self, shooting: ShootingMap, z: np.ndarray, evaluation) -> ShootingMap | None:
         """The automatic grid's check at z (:class:`~uaplan.discretization.GridCheck`): the map
         on the finer grid this planner moved to, or None where the grid is fine (or pinned, or
-        as fine as the limits allow)."""
-        growth = None if self._grid is None else self._grid.growth(shooting, z, evaluation)
-        return None if growth is None else self.refine_grid(shooting, growth)
+        as fine as the limits allow).
+
+        A grid found too coarse is checked again at z on the grid it grew to, by forward passes,
+        until the check passes (or the limits stop it): the Richardson estimate understates the
+        error of a grid far from its asymptotic regime, and every Jacobian integrated and step
+        taken on a grid still too coarse is thrown away (the acrobot swing-up by single shooting
+        from lambda0 grew 40, 138, 291, 636 steps, one step taken and taken again on each)."""
+        finer = None
+        while self._grid is not None:
+            growth = self._grid.growth(shooting, z, evaluation)
+            grown = None if growth is None else self.refine_grid(shooting, growth)
+            if grown is None:
+                return finer
+            finer = shooting = grown
+            evaluation = shooting(z)
+            if not evaluation.finite:
+                return finer
+        return finer
 
     def refine_grid(self, shooting: ShootingMap, factors: tuple[float, ...]) -> ShootingMap | None:
         """Move this planner to a grid whose pieces have ``factors`` times the steps of
@@ -246,7 +261,10 @@ class ImbalancedJacobianPlanner:
             # linear model held, the iterate is in the quadratic phase and its motion settles
             full_step = taken > 0 and history[-1][1] >= settings.max_step
             finer = None if full_step else self.check_grid(shooting, z, evaluation)
-            if finer is not None:  # back to the last point the grid was fine for, on the finer grid
+            if finer is not None:
+                # back to the last point the grid was fine for, on the finer grid (a step computed on a
+                # grid too coarse for its motion is not one to go on from: the acrobot swing-up, kept
+                # after its first growth, crawls at step factors of 1e-4 for 1000 iterations)
                 shooting, settings, z = finer, self.settings, previous
                 evaluation = shooting(z, jacobian=True)
                 if not evaluation.finite:
