@@ -113,13 +113,18 @@ def parse_number(value: Any, key: str) -> float:
     return number
 
 
+def _did_you_mean(word: str, choices) -> str:
+    """``; did you mean 'x'?`` for the name among ``choices`` closest to ``word``, or nothing."""
+    import difflib  # only for a message (2 ms of a solve's import otherwise)
+
+    close = difflib.get_close_matches(word, list(choices), n=1)
+    return f"; did you mean {close[0]!r}?" if close else ""
+
+
 def _name(value: Any, key: str, choices, what: str | None = None) -> str:
     """One of the names ``choices`` (a list, a number or a mapping is refused as such)."""
     if not isinstance(value, str) or value not in choices:
-        import difflib  # only for the message (2 ms of a solve's import otherwise)
-
-        close = difflib.get_close_matches(value, list(choices), n=1) if isinstance(value, str) else []
-        hint = f"; did you mean {close[0]!r}?" if close else ""
+        hint = _did_you_mean(value, choices) if isinstance(value, str) else ""
         reason = f"must be one of {', '.join(choices)}" if what is None else f"{what} (available: {', '.join(choices)})"
         raise TaskError(key, value, reason + hint)
     return value
@@ -153,10 +158,7 @@ def _mapping(value: Any, key: str, allowed: tuple[str, ...] | None = None) -> Ma
     if allowed is not None:
         for k in value:
             if k not in allowed:
-                import difflib
-
-                close = difflib.get_close_matches(str(k), allowed, n=1)
-                hint = f"; did you mean {close[0]!r}?" if close else ""
+                hint = _did_you_mean(str(k), allowed)
                 prefix = f"{key}." if key else ""
                 raise TaskError(f"{prefix}{k}", value[k], f"unknown key (valid: {', '.join(allowed)}){hint}")
     return value
