@@ -148,16 +148,17 @@ class ImbalancedJacobianPlanner:
         error of a grid far from its asymptotic regime, and every Jacobian integrated and step
         taken on a grid still too coarse is thrown away (the acrobot swing-up by single shooting
         from lambda0 grew 40, 138, 291, 636 steps, one step taken and taken again on each)."""
+        if self._grid is None:
+            return None
         finer = None
-        while self._grid is not None:
-            growth = self._grid.growth(shooting, z, evaluation)
-            grown = None if growth is None else self.refine_grid(shooting, growth)
+        while (growth := self._grid.growth(shooting, z, evaluation)) is not None:
+            grown = self.refine_grid(shooting, growth)
             if grown is None:
-                return finer
+                break
             finer = shooting = grown
             evaluation = shooting(z)
             if not evaluation.finite:
-                return finer
+                break
         return finer
 
     def refine_grid(self, shooting: ShootingMap, factors: tuple[float, ...]) -> ShootingMap | None:
