@@ -6,12 +6,12 @@
 A grid is ``STEPS`` (single shooting) or ``STEPSxSEGMENTS``; the integrator is the task's own (rk8
 where it names no discretization key), the grid pinned: never checked or grown while it iterates,
 and obstacles grown only where the task names ``grow_obstacles``.  Each row is one plan with the
-task's other settings: its status, the iterations it took in all (obstacle-growth stages included), the grid it ended on (after any
-refinement by the dense re-simulation's verdict), the wall time and the re-simulated terminal
-error against the tolerance.  It is the measurement behind "the tuned grid" of
-``benchmarks/examples.py --defaults``: where neighbouring grids converge on different paths, or
-not at all, a task's hand-tuned grid is one good point of a rugged landscape.  Timings are shown
-here, never asserted in tests.
+task's other settings: its status, the iterations it took in all (obstacle-growth stages
+included), the grid it ended on (after any refinement by the dense re-simulation's verdict), the
+wall time and the re-simulated terminal error against the tolerance.  It is the measurement behind
+"the tuned grid" of ``benchmarks/examples.py --defaults``: where neighbouring grids converge on
+different paths, or not at all, a task's hand-tuned grid is one good point of a rugged landscape.
+Timings are shown here, never asserted in tests.
 """
 
 from __future__ import annotations

@@ -27,10 +27,10 @@ LIFTED_PATIENCE = 100
 #: takes more than 1000); one that does not help creeps at 1e-3 to 2e-2 for hundreds (the same
 #: arm with 6 knots and |v| <= 10: 112 lifted iterations before the patience ran out, 136 in all
 #: against 25 by single shooting; the acrobot; a frame goal).  Over the automatic lifted runs of
-#: the 19 shipped examples without obstacles and these two arms, windows of 4 to 8 iterations stop
-#: the same runs and spare the same ones; the shorter the window, the sooner: on 5, the two-link reach of a
-#: frame goal (examples/rr_reach.yaml) hands over after 5 iterations instead of 28 (14 in all
-#: instead of 37), the acrobot after 9 instead of 11.
+#: the 19 shipped examples without obstacles and these two arms, windows of 4 to 8 iterations
+#: stop the same runs and spare the same ones, the shorter window sooner: on 5, the two-link reach
+#: of a frame goal (examples/rr_reach.yaml) hands over after 5 iterations instead of 28 (14 in
+#: all instead of 37), the acrobot after 9 instead of 11.
 CRAWL_WINDOW = 5
 CRAWL_STEP = 3e-2
 
