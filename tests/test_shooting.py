@@ -308,3 +308,20 @@ def test_pieces_on_a_free_horizon_scale_with_t():
 
     J = np.vstack((ev.jacobian, ev.penalty_gradient))
     np.testing.assert_allclose(J, finite_difference(outputs, z, h=1e-6), rtol=0, atol=3e-7 * max(1.0, np.abs(J).max()))
+
+
+def test_the_crawl_rule_hands_a_frame_goals_creeping_lifted_run_over_as_soon_as_its_window_is_full():
+    """The two-link reach of a frame goal (automatic settings): its lifted steps drop to 0.016 from
+    the third on and recover only slowly (88 lifted iterations without the rule, where single
+    shooting from lambda0 takes 9); the rule hands over once its window holds the crawl (after 5
+    iterations on a window of 5; on 8 it waited for 28, 37 iterations in all)."""
+    from uaplan.handover import CRAWL_STEP, CRAWL_WINDOW
+
+    result = plan(load_task(os.path.join(EXAMPLES, "rr_reach.yaml")).problem)
+    assert result.success and result.handed_over, result.message
+    restarts = np.flatnonzero(result.step_sizes == 0)
+    assert len(restarts) == 2
+    lifted = result.step_sizes[1:restarts[1]]
+    assert CRAWL_WINDOW <= len(lifted) <= 2 * CRAWL_WINDOW
+    assert np.median(lifted[-CRAWL_WINDOW:]) < CRAWL_STEP
+    assert result.iterations < 20
