@@ -199,11 +199,38 @@ def test_a_grid_found_too_coarse_grows_until_the_check_passes_where_it_failed():
     grown_once = ShootingMap(planner.problem.with_settings(
         pieces=tuple(math.ceil(f * n) for f, n in zip(once, coarse.pieces)), automatic=True), 1)
     assert GridCheck(planner).growth(grown_once, lam, grown_once(lam)) is not None  # one growth: not enough
-    finer = planner.check_grid(coarse, lam, coarse(lam))
+    finer, at_lam = planner.check_grid(coarse, lam, coarse(lam))
     assert finer is planner.end_point_map and finer.pieces == planner.settings.pieces
+    assert np.array_equal(at_lam.final_state, finer(lam).final_state)
     assert sum(finer.pieces) > sum(grown_once.pieces)
     assert GridCheck(planner).growth(finer, lam, finer(lam)) is None
     assert np.linalg.norm(finer(lam).final_state - dense) < 0.1 * task.problem.settings.tolerance
+
+
+def test_a_step_the_finer_grid_confirms_stands_and_one_cut_short_is_taken_again():
+    """The acrobot by automatic single shooting from lambda0: its grid grows three times mid-run.
+    The first step, cut to 0.25 on 40 steps where 0.5 is refused there, is taken again from lambda0
+    on the finer grid: it is then the tuned 600-step grid's own first step (a full-order grid's
+    answer, independent of the automatic one).  A step taken at its first trial whose end point
+    the finer grid confirms stands: the iteration goes on from it, lowering the error, where the
+    old rule took it again to the same error."""
+    problem = task_from_mapping(stripped("acrobot_swing_up.yaml"), base_dir=EXAMPLES).problem
+    problem = problem.with_settings(segments=1, automatic=True)
+    tuned = []
+    plan(load_task(os.path.join(EXAMPLES, "acrobot_swing_up.yaml")).problem.with_settings(max_iterations=1),
+         callback=lambda it: tuned.append(it.error_norm))
+    records = []
+    result = plan(problem, callback=lambda it: records.append((it.steps, it.error_norm, it.trials)))
+    assert result.success, result.message
+    growths = [k for k in range(1, len(records)) if records[k][0] > records[k - 1][0]]
+    assert len(growths) >= 2
+    first = growths[0]
+    assert records[first - 1][2] > 1  # cut short on the coarse grid: taken again from lambda0
+    assert records[first][1] == pytest.approx(tuned[1], rel=1e-3)
+    confirmed = [k for k in growths if records[k - 1][2] == 1]
+    assert confirmed
+    for k in confirmed:  # gone on from: lower than the step that led to the growth, not the same again
+        assert records[k][1] < 0.99 * records[k - 1][1], (k, records[k - 1], records[k])
 
 
 def test_a_pinned_grid_is_never_checked_or_refined_mid_run():

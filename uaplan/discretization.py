@@ -17,9 +17,11 @@ the shipped examples (benchmarks/README.md, "Fast by default"):
   settling): the grid's own error is estimated from a forward pass on a grid half as fine;
   where it exceeds ``AIM`` of the tolerance, or a control bound is crossed between the grid's
   points, the steps grow as the order predicts, the finer grid is checked again at the same
-  point until it passes (forward passes only), and the iteration goes back to the last iterate
-  the grid was fine for, on the finer grid (a step computed on a grid too coarse for its motion
-  is not one to continue from).  The grid follows the motion in time too: it is cut into
+  point until it passes (forward passes only), and the iteration goes on, on the finer grid,
+  from the step that led there where the finer grid confirms it (taken at its first trial, its
+  error there still below the error before it), else from the last iterate the grid was fine
+  for (a step the step search cut short on a grid too coarse for its motion is not one to
+  continue from).  The grid follows the motion in time too: it is cut into
   ``PIECES`` equal-length pieces (one per segment; on single shooting chained), each with its own
   steps, and the steps grow where the error is, not everywhere (the acrobot: 72 + 74 + 92 + 288
   steps where even pieces grew to 914).

@@ -268,7 +268,7 @@ def optimize(planner, lam: np.ndarray, evaluation, history: list, budget: int):
             H = bfgs(H, new_lam - lam, (new.g + new_rows.T @ mu) - (m.g + rows.T @ mu))
         finer = planner.check_grid(shooting, new_lam, evaluation)
         if finer is not None:  # the automatic grid, refined for the motion: on from here on it
-            shooting = finer
+            shooting = finer[0]
             back = restore(planner, new_lam, shooting(new_lam, jacobian=True))
             if back is None:
                 return Status.STALLED, lam, shooting(lam, jacobian=True), measure

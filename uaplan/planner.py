@@ -96,6 +96,23 @@ def median(values: Iterable[float]) -> float:
     return float(ordered[half]) if len(ordered) % 2 else 0.5 * (float(ordered[half - 1]) + float(ordered[half]))
 
 
+def _confirmed(e: np.ndarray, before: float) -> bool:
+    """Whether a step found on a grid too coarse for the motion it led to stands on the finer
+    grid: its error ``e`` there is finite and below the error ``before`` it (the automatic grid's
+    check; :meth:`ImbalancedJacobianPlanner.iterate`).
+
+    Such a step's direction was computed where the grid was fine, and a step taken at its first
+    trial was judged only there, where the finer grid judges it again; one that needed halving
+    was also refused longer steps on the grid too coarse for them, and is taken again instead
+    from the point before it.  A step that stands saves the Jacobian and trials of taking it again
+    (the acrobot swing-up: 18 iterations instead of 20).  One that needed halving is not kept:
+    the acrobot's first single-shooting step after the hand-over, on 60 steps (0.25 where 0.5 was
+    refused there), lowers the error on 234 steps too, and the iteration from it crawls for 1000
+    iterations."""
+    norm = float(np.linalg.norm(e))
+    return math.isfinite(norm) and norm < before
+
+
 def _least_squares(J: np.ndarray, rhs: np.ndarray) -> np.ndarray:
     """The minimum-norm least-squares solution of J d = rhs, by SVD."""
     return np.linalg.lstsq(J, rhs, rcond=RCOND)[0]
@@ -138,10 +155,11 @@ class ImbalancedJacobianPlanner:
             self._maps[key] = ShootingMap(problem, segments)
         return self._maps[key]
 
-    def check_grid(self, shooting: ShootingMap, z: np.ndarray, evaluation) -> ShootingMap | None:
+    def check_grid(self, shooting: ShootingMap, z: np.ndarray,
+                   evaluation) -> tuple[ShootingMap, ShootingEvaluation] | None:
         """The automatic grid's check at z (:class:`~uaplan.discretization.GridCheck`): the map
-        on the finer grid this planner moved to, or None where the grid is fine (or pinned, or
-        as fine as the limits allow).
+        on the finer grid this planner moved to and its forward evaluation at z, or None where
+        the grid is fine (or pinned, or as fine as the limits allow).
 
         A grid found too coarse is checked again at z on the grid it grew to, by forward passes,
         until the check passes (or the limits stop it): the Richardson estimate understates the
@@ -155,8 +173,9 @@ class ImbalancedJacobianPlanner:
             grown = self.refine_grid(shooting, growth)
             if grown is None:
                 break
-            finer = shooting = grown
+            shooting = grown
             evaluation = shooting(z)
+            finer = shooting, evaluation
             if not evaluation.finite:
                 break
         return finer
@@ -256,17 +275,17 @@ class ImbalancedJacobianPlanner:
         step = StepState(settings.gamma)
         best = norm
         progressed = 0  # iterations since the best error last fell by PROGRESS
-        previous = z  # the last iterate the automatic grid was found fine for
+        previous, previous_norm = z, norm  # the last iterate the automatic grid was found fine for
+        first_try = False  # whether the last step was taken at its first trial
         for taken in range(budget):
             # checked at the start and after every step but a full Gauss-Newton one: there the
             # linear model held, the iterate is in the quadratic phase and its motion settles
             full_step = taken > 0 and history[-1][1] >= settings.max_step
             finer = None if full_step else self.check_grid(shooting, z, evaluation)
             if finer is not None:
-                # back to the last point the grid was fine for, on the finer grid (a step computed on a
-                # grid too coarse for its motion is not one to go on from: the acrobot swing-up, kept
-                # after its first growth, crawls at step factors of 1e-4 for 1000 iterations)
-                shooting, settings, z = finer, self.settings, previous
+                shooting, settings = finer[0], self.settings
+                if not (first_try and _confirmed(self.error(finer[1]), previous_norm)):
+                    z = previous
                 evaluation = shooting(z, jacobian=True)
                 if not evaluation.finite:
                     return Status.DIVERGED, z, evaluation
@@ -274,7 +293,7 @@ class ImbalancedJacobianPlanner:
                 norm = best = float(np.linalg.norm(e))
                 progressed = 0
                 step = StepState(min(step.alpha, settings.gamma))
-            previous = z
+            previous, previous_norm = z, norm
             if norm <= settings.tolerance:
                 return Status.CONVERGED, z, evaluation
             if patience is not None and progressed >= patience:
@@ -292,6 +311,7 @@ class ImbalancedJacobianPlanner:
             step.previous_norm = norm
             evaluation, e, norm = found.evaluation, found.error, found.norm
             z = z + found.alpha * d
+            first_try = found.trials == 1
             history.append((norm, found.alpha, self.cost(evaluation)))
             self._steps_taken += 1
             progressed = 0 if norm < (1.0 - PROGRESS) * best else progressed + 1
