@@ -207,6 +207,38 @@ def test_a_grid_found_too_coarse_grows_until_the_check_passes_where_it_failed():
     assert np.linalg.norm(finer(lam).final_state - dense) < 0.1 * task.problem.settings.tolerance
 
 
+@pytest.mark.parametrize("segments", [1, 4])
+def test_the_check_integrates_the_motion_alone_and_judges_as_on_the_whole_problem(segments):
+    """The arm past a post, on the automatic grid, at a violent lambda: the check's forward passes
+    run on the problem without its clearance bound (compiled where the kernel is built: clearance
+    has no compiled form) and ask for exactly the growth the passes on the whole problem, clearance
+    penalty and all, ask for."""
+    from uaplan.kernel import compiled_available
+
+    problem = task_from_mapping(stripped(os.path.join("obstacles", "rr_post.yaml")),
+                                base_dir=os.path.join(EXAMPLES, "obstacles")).problem
+    problem = problem.with_settings(segments=segments, automatic=True)
+    assert problem.bounds and problem.settings.automatic
+    planner = ImbalancedJacobianPlanner(problem)
+    shooting = planner.shooting_map if segments > 1 else planner.end_point_map
+    lam = np.linspace(-10.0, 10.0, problem.plan_size)  # a fast motion, far from the gentle lambda0
+    z = shooting.initial_point(lam, None) if segments > 1 else lam
+    evaluation = shooting(z)
+    assert evaluation.penalty > 0.0 and shooting.maps[0][0].kernel == "python"
+
+    check = GridCheck(planner)
+    motion = check.motion_problem()
+    assert not motion.bounds and motion.objective is None and check.motion_problem() is motion
+    growth = check.growth(shooting, z, evaluation)
+    whole = GridCheck(planner)
+    whole.motion_problem = lambda: planner.problem  # the passes on the whole problem
+    assert growth is not None and whole.growth(shooting, z, evaluation) == pytest.approx(growth, rel=1e-9)
+    coarse = next(iter(check._coarse.values()))
+    assert coarse(z).penalty == 0.0
+    if compiled_available():
+        assert coarse.maps[0][0].kernel == "compiled"
+
+
 def test_a_step_the_finer_grid_confirms_stands_and_one_cut_short_is_taken_again():
     """The acrobot by automatic single shooting from lambda0: its grid grows three times mid-run.
     The first step, cut to 0.25 on 40 steps where 0.5 is refused there, is taken again from lambda0

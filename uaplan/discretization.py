@@ -127,9 +127,9 @@ class GridCheck:
     stays in the history, and the iteration goes on from the iterate before it).
 
     ``growth(shooting, z, evaluation)`` integrates the motion at z once more on a grid half as
-    fine (a forward pass: about a fifth of the cost of an evaluation with the Jacobian, 0.69
-    against 3.2 ms on the PR swing-up's 4 x 10 rk8 steps) and estimates the grid's own
-    error by Richardson extrapolation, |e_(N/2) - e_N| / (2^p - 1) on the state's rows (the
+    fine (the motion alone, :meth:`motion_problem`; a forward pass: about a fifth of the cost of
+    an evaluation with the Jacobian, 0.69 against 3.2 ms on the PR swing-up's 4 x 10 rk8 steps)
+    and estimates the grid's own error by Richardson extrapolation, |e_(N/2) - e_N| / (2^p - 1) on the state's rows (the
     defects and the goal's; the penalty's own quadrature is left to the dense re-simulation,
     which measures the bounds themselves).  Where that error is below ``AIM`` of the tolerance,
     the grid is fine and it returns None.  On the acrobot's plan the estimate is within a factor
@@ -154,6 +154,22 @@ class GridCheck:
         self._coarse: dict[tuple[tuple[int, ...], int], ShootingMap] = {}
         self._phi: dict[int, np.ndarray] = {}  # basis values on CONTROL_SAMPLES per step
         self._pieces: dict[tuple[int, ...], list] = {}  # each piece's map on half its steps
+        self._motion: tuple | None = None  # (the planner's problem, the same without bounds and objective)
+
+    def motion_problem(self):
+        """The planner's problem without its bounds and objective, on which the check's forward
+        passes integrate: the check reads only the state's rows, and a bound's penalty and the
+        objective's integrals are extra states the motion does not depend on.  A clearance bound
+        has no compiled form, so its task's every pass runs on the Python kernel and mostly
+        measures distances; without it, the check's passes run compiled."""
+        from dataclasses import replace
+
+        problem = self.planner.problem
+        if self._motion is None or self._motion[0] is not problem:
+            plain = problem if not problem.bounds and problem.objective is None else \
+                replace(problem, bounds=(), objective=None)
+            self._motion = (problem, plain)
+        return self._motion[1]
 
     def growth(self, shooting, z: np.ndarray, evaluation) -> tuple[float, ...] | None:
         from .shooting import ShootingMap
@@ -165,7 +181,7 @@ class GridCheck:
         half = tuple(n // 2 for n in shooting.pieces)
         key = (half, shooting.segments)
         if key not in self._coarse:
-            self._coarse[key] = ShootingMap(planner.problem, shooting.segments, steps=half)
+            self._coarse[key] = ShootingMap(self.motion_problem(), shooting.segments, steps=half)
         coarse = self._coarse[key](z)
         order = INTEGRATORS[settings.integrator].order
         everywhere = (GROWTH[0],) * len(half)
@@ -198,8 +214,9 @@ class GridCheck:
         lam, horizon = shooting.problem.split_plan(plan)
         free = None if shooting.problem.free_horizon is None else horizon
         if half not in self._pieces:
-            cuts = np.linspace(0.0, shooting.problem.horizon, len(half) + 1)
-            self._pieces[half] = [shooting.problem.end_point_map(n, a, b) for n, a, b in zip(half, cuts[:-1], cuts[1:])]
+            motion = self.motion_problem()
+            cuts = np.linspace(0.0, motion.horizon, len(half) + 1)
+            self._pieces[half] = [motion.end_point_map(n, a, b) for n, a, b in zip(half, cuts[:-1], cuts[1:])]
         x = evaluation.trajectory.x
         ends = np.cumsum((0,) + shooting.pieces)
         return np.array([np.linalg.norm(m(lam, x0=x[a], horizon=free).final_state - x[b])
