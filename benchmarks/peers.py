@@ -4,7 +4,8 @@
     python benchmarks/peers.py [--repeats 5] [--cases pr_frictionless,rr_friction]
     python benchmarks/peers.py --whole-process [--repeats 5]
 
-``uaplan defaults`` is each task written without discretization keys (``integrator``, ``steps``,
+The tools run interleaved, each repeat every tool once, and each row is the median (and min) of
+its repeats.  ``uaplan defaults`` is each task written without discretization keys (``integrator``, ``steps``,
 ``segments``, ``kernel``): what uaplan chooses itself (uaplan/discretization.py).
 ``--whole-process`` times what a user waits for, each run a fresh interpreter: ``uaplan solve``
 on the defaults task (imports, model, solve, its own verification) against a whole CasADi +
@@ -310,13 +311,21 @@ def whole_process(chosen: list[Case], repeats: int) -> None:
 
 
 # ---- the table -----------------------------------------------------------------------------------
-def measure(runner, case: Case, repeats: int):
-    times, iteration_times, last = [], [], None
+def measure(tools: dict, case: Case, repeats: int) -> dict:
+    """Every tool on ``case``, interleaved repeat by repeat (each repeat runs every tool once), so
+    that a slow spell of this machine falls on all of them instead of on one tool's repeats."""
+    runs: dict[str, list] = {name: [] for name in tools}
     for _ in range(repeats):
-        last = runner(case)
-        times.append(last[1])
-        iteration_times.append(last[1] if last[3].iteration_time is None else last[3].iteration_time)
-    build, _, iterations, result = last
+        for name, runner in tools.items():
+            runs[name].append(runner(case))
+    return {name: _summary(results) for name, results in runs.items()}
+
+
+def _summary(results: list) -> dict:
+    """One tool's row from its runs' (build, time, iterations, check)."""
+    times = [r[1] for r in results]
+    iteration_times = [r[1] if r[3].iteration_time is None else r[3].iteration_time for r in results]
+    build, _, iterations, result = results[-1]
     return {"build": build, "median": statistics.median(times), "min": min(times),
             "iterations": iterations, "check": result, "iteration_median": statistics.median(iteration_times)}
 
@@ -352,7 +361,7 @@ def main() -> None:
     print(header)
     print("-" * len(header))
     for case in chosen:
-        rows = {name: measure(runner, case, args.repeats) for name, runner in tools.items()}
+        rows = measure(tools, case, args.repeats)
         for name, row in rows.items():
             c = row["check"]
             print(f"{name:15s} {case.name:24s} {'yes' if c.verified else 'no':8s} {row['iterations']:5d} "
