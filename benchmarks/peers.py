@@ -5,8 +5,9 @@
     python benchmarks/peers.py --whole-process [--repeats 5]
 
 The tools run interleaved, each repeat every tool once, and each row is the median (and min) of
-its repeats.  ``uaplan defaults`` is each task written without discretization keys (``integrator``, ``steps``,
-``segments``, ``kernel``): what uaplan chooses itself (uaplan/discretization.py).
+its repeats.  ``uaplan defaults`` is each task written without discretization keys
+(``integrator``, ``steps``, ``segments``, ``kernel``): what uaplan chooses itself
+(uaplan/discretization.py).
 ``--whole-process`` times what a user waits for, each run a fresh interpreter: ``uaplan solve``
 on the defaults task (imports, model, solve, its own verification) against a whole CasADi +
 IPOPT script (imports casadi and numpy only, builds the NLP, solves); the answers are then

@@ -124,14 +124,15 @@ def uneven(settings) -> str:
 class GridCheck:
     """The automatic grid's check (the module's notes), at lambda0 and after every step short of
     a full Gauss-Newton one (the planner decides when; a step taken on a grid found too coarse
-    stays in the history, and the iteration goes on from the iterate before it).
+    stays in the history, and the iteration goes on from it where the finer grid confirms it,
+    else from the iterate before it).
 
     ``growth(shooting, z, evaluation)`` integrates the motion at z once more on a grid half as
     fine (the motion alone, :meth:`motion_problem`; a forward pass: about a fifth of the cost of
     an evaluation with the Jacobian, 0.69 against 3.2 ms on the PR swing-up's 4 x 10 rk8 steps)
-    and estimates the grid's own error by Richardson extrapolation, |e_(N/2) - e_N| / (2^p - 1) on the state's rows (the
-    defects and the goal's; the penalty's own quadrature is left to the dense re-simulation,
-    which measures the bounds themselves).  Where that error is below ``AIM`` of the tolerance,
+    and estimates the grid's own error by Richardson extrapolation, |e_(N/2) - e_N| / (2^p - 1)
+    on the state's rows (the defects and the goal's; the penalty's own quadrature is left to the
+    dense re-simulation, which measures the bounds themselves).  Where that error is below ``AIM`` of the tolerance,
     the grid is fine and it returns None.  On the acrobot's plan the estimate is within a factor
     15 of the true error from 300 steps on (tests/test_discretization.py); on coarser grids, where
     neither grid is near its asymptotic regime, it understates the error (80 steps: 0.07 for 4.7)
