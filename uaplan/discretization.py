@@ -132,12 +132,12 @@ class GridCheck:
     an evaluation with the Jacobian, 0.69 against 3.2 ms on the PR swing-up's 4 x 10 rk8 steps)
     and estimates the grid's own error by Richardson extrapolation, |e_(N/2) - e_N| / (2^p - 1)
     on the state's rows (the defects and the goal's; the penalty's own quadrature is left to the
-    dense re-simulation, which measures the bounds themselves).  Where that error is below ``AIM`` of the tolerance,
-    the grid is fine and it returns None.  On the acrobot's plan the estimate is within a factor
-    15 of the true error from 300 steps on (tests/test_discretization.py); on coarser grids, where
-    neither grid is near its asymptotic regime, it understates the error (80 steps: 0.07 for 4.7)
-    but still far exceeds the aim, so the steps grow by the largest factor, and the next check
-    judges again.
+    dense re-simulation, which measures the bounds themselves).  Where that error is below
+    ``AIM`` of the tolerance, the grid is fine and it returns None.  On the acrobot's plan the
+    estimate is within a factor 15 of the true error from 300 steps on
+    (tests/test_discretization.py); on coarser grids, where neither grid is near its asymptotic
+    regime, it understates the error (80 steps: 0.07 for 4.7) but still far exceeds the aim, so
+    the steps grow by the largest factor, and the next check judges again.
 
     Otherwise it returns the factor by which each piece's steps must grow (:func:`piece_steps`):
     the error is shared out over the pieces as their own local errors are (each piece once more
@@ -155,7 +155,7 @@ class GridCheck:
         self._coarse: dict[tuple[tuple[int, ...], int], ShootingMap] = {}
         self._phi: dict[int, np.ndarray] = {}  # basis values on CONTROL_SAMPLES per step
         self._pieces: dict[tuple[int, ...], list] = {}  # each piece's map on half its steps
-        self._motion: tuple | None = None  # (the planner's problem, the same without bounds and objective)
+        self._motion: tuple | None = None  # (the planner's problem, its motion_problem)
 
     def motion_problem(self):
         """The planner's problem without its bounds and objective, on which the check's forward
@@ -217,7 +217,8 @@ class GridCheck:
         if half not in self._pieces:
             motion = self.motion_problem()
             cuts = np.linspace(0.0, motion.horizon, len(half) + 1)
-            self._pieces[half] = [motion.end_point_map(n, a, b) for n, a, b in zip(half, cuts[:-1], cuts[1:])]
+            self._pieces[half] = [motion.end_point_map(n, a, b)
+                                  for n, a, b in zip(half, cuts[:-1], cuts[1:])]
         x = evaluation.trajectory.x
         ends = np.cumsum((0,) + shooting.pieces)
         return np.array([np.linalg.norm(m(lam, x0=x[a], horizon=free).final_state - x[b])

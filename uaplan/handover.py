@@ -5,8 +5,8 @@ With ``solver.segments`` > 1 the planner first iterates on the lifted map of
 shooting from the lambda it found, so that lambda alone is the plan.  Where the lifted
 iteration gives up - it stalls, goes ``LIFTED_PATIENCE`` iterations without lowering its best
 error, or crawls (its step factors stay small: ``CRAWL_STEP``) - single shooting starts over from
-lambda0 instead (the acrobot swing-up: a crawl from its first iterations on, then 8
-single-shooting ones).
+lambda0 instead (the acrobot swing-up on the automatic grid: 8 lifted iterations that crawl from
+the first on, then 10 single-shooting ones).
 """
 
 from __future__ import annotations
@@ -30,7 +30,8 @@ LIFTED_PATIENCE = 100
 #: the 19 shipped examples without obstacles and these two arms, windows of 4 to 8 iterations
 #: stop the same runs and spare the same ones, the shorter window sooner: on 5, the two-link reach
 #: of a frame goal (examples/rr_reach.yaml) hands over after 5 iterations instead of 28 (14 in
-#: all instead of 37), the acrobot after 9 instead of 11.
+#: all instead of 37), the acrobot after 9 instead of 11 (after 8 since a step the finer grid
+#: confirms stands: :func:`uaplan.planner._confirmed`).
 CRAWL_WINDOW = 5
 CRAWL_STEP = 3e-2
 

@@ -163,9 +163,10 @@ class ImbalancedJacobianPlanner:
 
         A grid found too coarse is checked again at z on the grid it grew to, by forward passes,
         until the check passes (or the limits stop it): the Richardson estimate understates the
-        error of a grid far from its asymptotic regime, and every Jacobian integrated and step
-        taken on a grid still too coarse is thrown away (the acrobot swing-up by single shooting
-        from lambda0 grew 40, 138, 291, 636 steps, one step taken and taken again on each)."""
+        error of a grid far from its asymptotic regime, and every Jacobian integrated on a grid
+        still too coarse is thrown away (the acrobot swing-up by single shooting from lambda0,
+        grown one check at a time, went 40, 138, 291, 636 steps, one step taken and taken again
+        on each)."""
         if self._grid is None:
             return None
         finer = None
