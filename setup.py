@@ -70,6 +70,9 @@ class OptionalBuildExt(build_ext):
                 # found beside the installed package (site-packages/cmeel.prefix/lib), else where it was
                 extension.runtime_library_dirs.extend(["$ORIGIN/../cmeel.prefix/lib", lib])
                 extension.libraries.append("pinocchio_default")
+                if glob.glob(os.path.join(lib, "libpinocchio_parsers.so*")):  # the URDF reader (body_tree.cpp)
+                    extension.define_macros.append(("UAPLAN_WITH_URDF_READER", None))
+                    extension.libraries.append("pinocchio_parsers")
         try:
             super().run()
         except Exception as e:

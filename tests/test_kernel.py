@@ -110,15 +110,48 @@ def test_a_bound_kind_the_kernel_lacks_runs_in_python_or_is_refused(monkeypatch)
     assert info.value.argument == "settings.kernel"
 
 
-def test_a_kernel_whose_dynamics_disagree_is_not_used():
+def test_a_kernel_whose_dynamics_disagree_with_aba_is_not_used(monkeypatch):
     from uaplan import kernel
 
     robot = pr_robot(0.02)
     good = kernel.compiled_kernel(robot)
     assert kernel.spot_check(good, robot)
-    heavier = pr_robot(0.02)
-    heavier.model.inertias[2].mass = 0.2  # the compiled model is built from this one, the check from robot's
-    assert not kernel.spot_check(kernel.compiled_kernel(heavier), robot)
+
+    class Off:  # the planning dynamics off by 1e-6, ABA's right
+        articulated_derivative = staticmethod(good.articulated_derivative)
+
+        @staticmethod
+        def derivative(x, u):
+            return np.asarray(good.derivative(x, u)) * (1 + 1e-6)
+
+    assert not kernel.spot_check(Off, robot)
+    other = pr_robot(0.02)
+    monkeypatch.setattr(kernel, "compiled_kernel", lambda r: Off)
+    assert kernel.select(other, "auto") is None
+    with pytest.raises(kernel.UaplanError, match="against Pinocchio's ABA"):
+        kernel.select(other, "compiled")
+
+
+@pytest.mark.parametrize("name", ROBOTS)
+def test_abas_accelerations_equal_the_python_models_at_spread_states(name):
+    """The kernel's self-check holds on the Python model's own dynamics: ABA fed the torques (3)
+    gives the same x' as the Python CRBA, RNEA and Schur solve (and as the compiled ones)."""
+    from uaplan import ControlSystem, kernel
+
+    robot = ROBOTS[name]()
+    compiled = kernel.compiled_kernel(robot)
+    system = ControlSystem(robot)
+    points = kernel.spread(8, robot.state_dim + robot.m) * 2.0
+    for point in points:
+        x, u = point[:robot.state_dim], point[robot.state_dim:]
+        reference = system.dynamics(x, u)
+        np.testing.assert_allclose(compiled.articulated_derivative(x, u), reference, rtol=1e-10, atol=1e-10)
+        np.testing.assert_allclose(compiled.derivative(x, u), reference, rtol=1e-10, atol=1e-10)
+        theta, _ = robot.split(x)
+        import pinocchio as pin
+
+        M = pin.crba(robot.model, robot.data, robot.configuration(theta))
+        np.testing.assert_allclose(compiled.mass_matrix(x), np.triu(M) + np.triu(M, 1).T, rtol=1e-12, atol=1e-12)
 
 
 @pytest.mark.parametrize("name", ROBOTS)

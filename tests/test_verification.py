@@ -71,21 +71,20 @@ def test_the_spot_check_catches_wrong_dynamics():
     x = verify(problem, lam, "scipy").x
     u = problem.basis.values(np.zeros(len(verification.SPOT_CHECKS))) @ lam.reshape(1, -1).T
 
+    from uaplan.kernel import agrees, compiled_kernel
+
+    right = compiled_kernel(problem.robot)
+
     class Wrong:
+        articulated_derivative = staticmethod(right.articulated_derivative)
+
         @staticmethod
         def derivative(state, control):
-            return problem.system.dynamics(state, control) * (1 + 1e-6)
-
-    class Right:
-        @staticmethod
-        def derivative(state, control):
-            return problem.system.dynamics(state, control)
-
-    from uaplan.kernel import agrees
+            return np.asarray(right.derivative(state, control)) * (1 + 1e-6)
 
     states = x[verification.SPOT_CHECKS]
-    assert agrees(Right, problem.system, states, u)
-    assert not agrees(Wrong, problem.system, states, u)
+    assert agrees(right, states, u)
+    assert not agrees(Wrong, states, u)
 
 
 @needs_kernel

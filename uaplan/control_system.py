@@ -17,7 +17,6 @@ Pinocchio's ``rnea``/``aba`` ignore ``model.damping``; friction is added here ex
 from __future__ import annotations
 
 import numpy as np
-import pinocchio as pin
 
 from .robot import Robot
 
@@ -33,8 +32,6 @@ class ControlSystem:
         self.robot = robot
         self.state_dim = robot.state_dim
         self.control_dim = robot.m
-        self._model = robot.model
-        self._data = robot.data
         self._acc = np.zeros(robot.nv)
         self._ab = np.ix_(robot.idx_b, robot.idx_a)
         self._bb = np.ix_(robot.idx_b, robot.idx_b)
@@ -51,6 +48,14 @@ class ControlSystem:
         self._B[r.x_va, :] = np.eye(r.m)
         self._eps_b = np.diag(r.damping_b)
 
+    @property
+    def _model(self):
+        return self.robot.model
+
+    @property
+    def _data(self):
+        return self.robot.data
+
     # ----------------------------------------------------------------------------------------
     def _passive_acceleration(self, q: np.ndarray, v: np.ndarray, u: np.ndarray):
         """ddq_b from (4), with M_bb^{-1}, M itself and h_a = (M[:, a] u + N)_a."""
@@ -58,6 +63,8 @@ class ControlSystem:
         acc = self._acc
         acc[r.idx_a] = u
         acc[r.idx_b] = 0.0
+        import pinocchio as pin  # (imported on first use: a compiled plan never needs it)
+
         M = pin.crba(self._model, self._data, q)
         h = pin.rnea(self._model, self._data, q, v, acc)  # M[:, a] u + N
         rhs = h[r.idx_b] + r.damping_b * v[r.idx_b]
@@ -107,6 +114,8 @@ class ControlSystem:
         """G(x) of (5): [0; I; 0; -M_bb^{-1} M_ba]."""
         r = self.robot
         theta, _ = r.split(x)
+        import pinocchio as pin
+
         M = pin.crba(self._model, self._data, r.configuration(theta))
         G = np.zeros((self.state_dim, r.m))
         G[r.x_va] = np.eye(r.m)
@@ -133,6 +142,8 @@ class ControlSystem:
         ddq_b, M_bb_inv, M, h_a = self._passive_acceleration(q, v, u)
         acc = self._acc
         acc[r.idx_b] = ddq_b
+        import pinocchio as pin
+
         dtau_dq, dtau_dv, _ = pin.computeRNEADerivatives(self._model, self._data, q, v, acc)
         dR_dq = dtau_dq[r.idx_b]
         dR_dv = dtau_dv[r.idx_b]

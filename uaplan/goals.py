@@ -16,7 +16,6 @@ from typing import Sequence
 
 import numpy as np
 import numpy.typing as npt
-import pinocchio as pin
 
 from .errors import ModelError, listing, shorten, shown_path
 from .robot import Robot
@@ -159,6 +158,8 @@ class FrameGoal(Goal):
 
     def point_position(self, x: np.ndarray) -> np.ndarray:
         """World position (3,) of the goal's point at state x."""
+        import pinocchio as pin
+
         robot = self.robot
         q = robot.configuration(robot.split(np.asarray(x, float))[0])
         pin.framesForwardKinematics(robot.model, self._data, q)
@@ -170,6 +171,8 @@ class FrameGoal(Goal):
         return np.concatenate(((p - self.position)[self._rows], x[self._rest_index]))
 
     def jacobian(self, x: np.ndarray) -> np.ndarray:
+        import pinocchio as pin
+
         robot = self.robot
         x = np.asarray(x, float)
         q = robot.configuration(robot.split(x)[0])

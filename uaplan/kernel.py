@@ -11,8 +11,16 @@ the C++ module, which exports them by name (``JOINT_KINDS``, ``BOUND_KINDS``, ``
 kernel exports them (a kernel built from older sources is not used).  A member whose kind the
 kernel lacks is run by the Python kernel (or, in the re-simulation, by scipy); the C++ side
 raises on an unknown code.
-Before a compiled kernel is used for a robot, its dynamics are spot-checked against the Python
-model at seeded random states.
+Before a compiled kernel is used for a robot, its dynamics are spot-checked at states spread
+over the state space (and the compiled re-simulation's at states of its motion): x' = f(x) + G(x)
+u by the CRBA, RNEA and Schur solve it plans with must equal x' by Pinocchio's articulated-body
+algorithm (ABA) fed the torques (3) it implies, to ``SPOT_TOLERANCE``.  The check runs in the
+kernel: importing Pinocchio's Python bindings for a reference would cost a plain solve about
+0.09 s (tests/test_kernel.py holds the compiled dynamics equal to the Python model's).
+
+The module loads without Pinocchio's Python bindings: the kernel links ``libpinocchio_default``
+and ``libpinocchio_parsers`` of the pin wheel, found through its run path beside the installed
+package or, for a checkout, loaded here from the wheel's folder (:func:`_load_libraries`).
 """
 
 from __future__ import annotations
@@ -23,21 +31,53 @@ import numpy as np
 
 from .errors import UaplanError, shorten
 
+#: The pin wheel's libraries the kernel links to.
+LIBRARIES = ("libpinocchio_default.so", "libpinocchio_parsers.so")
+
+
+def _load_libraries() -> bool:
+    """Load the pin wheel's libraries (``LIBRARIES``) globally, from the folder that holds them
+    above the ``pinocchio`` package, without importing it (a kernel built in a checkout has
+    its build environment's folder in its run path); whether any was loaded."""
+    import ctypes
+    import importlib.util
+    import os
+
+    spec = importlib.util.find_spec("pinocchio")
+    folder = os.path.dirname(spec.origin) if spec is not None and spec.origin else ""
+    for _ in range(6):
+        folder = os.path.dirname(folder)
+        if os.path.exists(os.path.join(folder, "lib", LIBRARIES[0])):
+            break
+    else:
+        return False
+    loaded = False
+    for name in LIBRARIES:
+        path = os.path.join(folder, "lib", name)
+        if os.path.exists(path):
+            ctypes.CDLL(path, mode=ctypes.RTLD_GLOBAL)
+            loaded = True
+    return loaded
+
+
 _import_error = ""
 try:
-    import pinocchio  # noqa: F401  # loads libpinocchio_default, which the compiled kernel links to
-
-    from . import _kernel  # type: ignore[attr-defined,unused-ignore]  # the compiled module has no stubs
-except ImportError as e:  # built without the compiled kernel, or it does not load
+    try:
+        from . import _kernel  # type: ignore[attr-defined,unused-ignore]  # the compiled module has no stubs
+    except ImportError as e:
+        if "libpinocchio" not in str(e) or not _load_libraries():
+            raise
+        from . import _kernel  # type: ignore[attr-defined,unused-ignore]
+except (ImportError, OSError) as e:  # built without the compiled kernel, or it does not load
     _kernel = None
     _import_error = str(e)
 
 KERNELS = ("auto", "python", "compiled")
 #: The joint and bound kind names uaplan uses, which the kernel must export codes for.
 JOINT_KIND_NAMES = ("revolute", "prismatic", "continuous")
-#: The version of the kernel's ``integrate`` arguments this uaplan calls (2: with the free
-#: horizon's column).
-ABI = 2
+#: The version of the kernel's interface this uaplan calls (2: the free horizon's column in
+#: ``integrate``; 3: ``read_urdf``, ``articulated_derivative`` and ``mass_matrix``).
+ABI = 3
 
 
 def _codes_match() -> bool:
@@ -132,12 +172,12 @@ def compiled_available() -> bool:
     return _kernel is not None
 
 
-def _axis(joint_model) -> np.ndarray:
-    """The joint axis: stored by the *Unaligned joints, the last letter of the others (RZ, PX, RUBY)."""
-    concrete = joint_model.extract()
-    if hasattr(concrete, "axis"):
-        return np.array(concrete.axis, dtype=float)
-    return np.array({"X": (1.0, 0, 0), "Y": (0, 1.0, 0), "Z": (0, 0, 1.0)}[joint_model.shortname()[-1]])
+def urdf_reader():
+    """The compiled kernel's URDF reader (``read_urdf(xml) -> dict`` of BodyTree's fields), or
+    None where the kernel is not built or was built without it."""
+    if _kernel is None or not getattr(_kernel, "HAS_URDF_READER", False):
+        return None
+    return _kernel.read_urdf
 
 
 def compiled_kernel(robot):
@@ -145,23 +185,20 @@ def compiled_kernel(robot):
     does not reproduce (rotor inertia, armature)."""
     if _kernel is None:
         return None
-    model = robot.model
-    if np.any(np.asarray(model.armature) != 0) or np.any(np.asarray(model.rotorInertia) != 0):
+    tree = robot.tree
+    if np.any(tree.armature != 0) or np.any(tree.rotor_inertia != 0):
         return None
     if any(j.kind not in _kernel.JOINT_KINDS for j in robot.joints):
         return None
-    joints = range(1, model.njoints)
-    placements = [np.array(model.jointPlacements[j].homogeneous) for j in joints]
-    inertias = [model.inertias[j] for j in joints]
     return _kernel.Kernel(
         [int(_kernel.JOINT_KINDS[j.kind]) for j in robot.joints],
-        np.array([_axis(model.joints[j]) for j in joints]),
-        [int(model.parents[j]) for j in joints],
-        placements,
-        np.array([i.mass for i in inertias]),
-        np.array([np.array(i.lever) for i in inertias]),
-        [np.array(i.inertia) for i in inertias],
-        np.array(model.gravity.linear),
+        np.array(tree.axes),
+        list(tree.parents),
+        list(tree.placements),
+        np.array(tree.masses),
+        np.array(tree.levers),
+        list(tree.rotational_inertias),
+        np.array(tree.gravity),
         np.array(robot.damping),
         [int(i) for i in robot.idx_a],
         [int(i) for i in robot.idx_b],
@@ -182,11 +219,12 @@ SPOT_CHECKS = 4
 SPOT_TOLERANCE = 1e-9
 
 
-def agrees(compiled, system, states, controls) -> bool:
-    """Whether the compiled dynamics equal the Python model's (``system``, a ControlSystem) to
-    ``SPOT_TOLERANCE`` at the given states and controls."""
+def agrees(compiled, states, controls) -> bool:
+    """Whether the compiled dynamics equal, to ``SPOT_TOLERANCE`` at the given states and
+    controls, the accelerations Pinocchio's ABA gives for the torques (3) they imply (the
+    module's notes)."""
     for x, u in zip(states, controls):
-        reference = system.dynamics(x, u)
+        reference = np.asarray(compiled.articulated_derivative(x, u))
         if not np.all(np.abs(np.asarray(compiled.derivative(x, u)) - reference)
                       <= SPOT_TOLERANCE * (1.0 + np.abs(reference))):
             return False
@@ -203,13 +241,11 @@ def spread(rows: int, columns: int) -> np.ndarray:
 
 
 def spot_check(compiled, robot) -> bool:
-    """Whether the compiled dynamics match the Python model's at a few states and controls
-    spread over [-1, 1] (:func:`spread`)."""
-    from .control_system import ControlSystem
-
+    """Whether the compiled dynamics agree with Pinocchio's ABA (:func:`agrees`) at a few
+    states and controls spread over [-1, 1] (:func:`spread`)."""
     points = spread(SPOT_CHECKS, robot.state_dim + robot.m)
     states, controls = points[:, :robot.state_dim], points[:, robot.state_dim:]
-    return agrees(compiled, ControlSystem(robot), states, controls)
+    return agrees(compiled, states, controls)
 
 
 def select(robot, kernel: str):
@@ -224,5 +260,5 @@ def select(robot, kernel: str):
     compiled = _BUILT[robot]
     if compiled is None and kernel == "compiled":
         raise UaplanError("the compiled kernel is not available for this robot (not built, a joint kind or "
-                          "armature it lacks, or dynamics that disagree with the Python model)")
+                          "armature it lacks, or dynamics that fail their check against Pinocchio's ABA)")
     return compiled

@@ -379,16 +379,14 @@ class Problem:
                 else:
                     digest.update(np.ascontiguousarray(item, dtype=float).tobytes())
 
-        model = self.robot.model
-        for joint in self.robot.joints:
-            j = model.getJointId(joint.name)
-            inertia = model.inertias[j]
-            add(joint.name, joint.kind, "passive" if joint.passive else "active", model.joints[j].shortname(),
-                model.jointPlacements[j].homogeneous, [inertia.mass], inertia.lever, inertia.inertia,
-                [model.parents[j], self.robot.damping[joint.idx_v]])
-            axis = getattr(model.joints[j].extract(), "axis", None)  # the *Unaligned joints
-            if axis is not None:
-                add(axis)
+        tree = self.robot.tree
+        for k, joint in enumerate(self.robot.joints):
+            shortname = tree.shortnames[k]
+            add(joint.name, joint.kind, "passive" if joint.passive else "active", shortname,
+                tree.placements[k], [tree.masses[k]], tree.levers[k], tree.rotational_inertias[k],
+                [tree.parents[k], self.robot.damping[joint.idx_v]])
+            if "Unaligned" in shortname:  # the *Unaligned joints store their axis
+                add(tree.axes[k])
         basis = self.basis if self.free_horizon is None else self.basis.with_horizon(1.0)
         add(self.robot.gravity, self.start, repr(self.target), repr(basis))
         if self.free_horizon is not None:

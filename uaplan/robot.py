@@ -7,6 +7,11 @@ joint as (cos, sin), nq = 2; the planning state uses its unwrapped angle).  The 
 
 The planning state is ``x = (q_a, dq_a, q_b, dq_b)`` (Sec. 2.1): active positions, active
 velocities, passive positions, passive velocities, each group in model order.
+
+A robot plans on its :class:`~uaplan.body_tree.BodyTree`, read from the URDF by Pinocchio's parser
+inside the compiled kernel where it is built; the ``pinocchio.Model`` itself (``robot.model``) is
+built on first use, by Pinocchio's Python bindings from the same document, so that a plain solve
+does not import them.
 """
 
 from __future__ import annotations
@@ -16,15 +21,18 @@ import os
 import stat
 import sys
 import tempfile
-from dataclasses import dataclass
-from typing import Mapping, Sequence
+from dataclasses import dataclass, replace
+from typing import TYPE_CHECKING, Mapping, Sequence
 
 import numpy as np
 import numpy.typing as npt
-import pinocchio as pin
 
 from . import limits
+from .body_tree import BodyTree
 from .errors import ModelError, listing, shorten, shorten_text, shown_path
+
+if TYPE_CHECKING:
+    import pinocchio as pin
 
 EXAMPLE_ROBOT_DATA_PREFIX = "example-robot-data:"
 
@@ -48,15 +56,15 @@ class Joint:
     passive: bool
 
 
-def _joint_kind(joint_model: "pin.JointModel") -> str | None:
-    name = joint_model.shortname()
-    if joint_model.nv != 1:
+def _joint_kind(name: str, nq: int, nv: int) -> str | None:
+    """The planning kind of a Pinocchio joint type ``name`` (its shortname) with nq, nv."""
+    if nv != 1:
         return None
-    if joint_model.nq == 2 and ("RUB" in name or "RevoluteUnbounded" in name):
+    if nq == 2 and ("RUB" in name or "RevoluteUnbounded" in name):
         return "continuous"
-    if joint_model.nq == 1 and (name.startswith("JointModelR") or "Revolute" in name):
+    if nq == 1 and (name.startswith("JointModelR") or "Revolute" in name):
         return "revolute"
-    if joint_model.nq == 1 and (name.startswith("JointModelP") or "Prismatic" in name):
+    if nq == 1 and (name.startswith("JointModelP") or "Prismatic" in name):
         return "prismatic"
     return None
 
@@ -139,20 +147,40 @@ def _per_joint(source: str, names: list[str], what: str, values, low: float, hig
     return checked
 
 
-def load_model(urdf: str) -> "pin.Model":
-    """Pinocchio's model of a URDF given as a file path or as ``example-robot-data:NAME``."""
-    path = resolve_urdf(urdf)
+def _parsed(urdf: str, parse):
+    """``parse()``, its failure a ModelError naming the URDF with urdfdom's first lines."""
     failure = None
     with captured_stderr() as printed:
         try:
-            model = pin.buildModelFromUrdf(path)
+            parsed = parse()
         except Exception as e:
             failure = e
     if failure is not None:
         detail = "; ".join(printed[:2]) or str(failure)
         raise ModelError(f"URDF {shown_path(urdf)} could not be parsed by Pinocchio: "
                          f"{shorten_text(detail)}") from failure
-    return model
+    return parsed
+
+
+def read_urdf(urdf: str) -> str:
+    """The text of a URDF given as a file path or as ``example-robot-data:NAME``."""
+    path = resolve_urdf(urdf)
+    try:
+        with open(path, "rb") as f:
+            data = f.read(limits.URDF_FILE_BYTES + 1)
+    except OSError as e:
+        raise ModelError(f"URDF file {shown_path(urdf)} cannot be read: {e.strerror}") from None
+    if len(data) > limits.URDF_FILE_BYTES:
+        raise ModelError(f"URDF {shown_path(urdf)} has more than the limit of {limits.URDF_FILE_BYTES} bytes")
+    return data.decode("utf-8", "replace")
+
+
+def load_model(urdf: str) -> "pin.Model":
+    """Pinocchio's model of a URDF given as a file path or as ``example-robot-data:NAME``."""
+    import pinocchio as pin
+
+    xml = read_urdf(urdf)
+    return _parsed(urdf, lambda: pin.buildModelFromXML(xml))
 
 
 class Robot:
@@ -179,11 +207,20 @@ class Robot:
         source: str = "<model>",
         mass_scale: Mapping[str, float] | None = None,
     ):
+        import pinocchio as pin
+
         if not isinstance(model, pin.Model):
             raise ModelError.of("model", model, "must be a pinocchio.Model (or use Robot.from_urdf(path, passive))")
-        self.model = model.copy()
+        self._setup(BodyTree.from_model(model), model.copy(), None, passive, friction, gravity, source, mass_scale)
+
+    def _setup(self, tree: BodyTree, model, xml: str | None, passive, friction, gravity, source: str,
+               mass_scale) -> None:
+        """Check the tree and the passive list, and apply friction, mass scales and gravity: to the
+        tree, and to the Pinocchio model when there is one (else to it when it is built, from
+        ``xml``, :attr:`model`)."""
         self.source = source
-        names = [self.model.names[j] for j in range(1, self.model.njoints)]
+        self._xml = xml
+        names = list(tree.names)
         if len(names) < 2:
             raise ModelError(f"{shown_path(source)}: a robot needs at least two joints, found {names}")
         if isinstance(passive, str):
@@ -205,41 +242,43 @@ class Robot:
                 "at least one must be actuated", "passive", passive
             )
         joints = []
-        for j in range(1, self.model.njoints):
-            jm = self.model.joints[j]
-            kind = _joint_kind(jm)
+        for j, name in enumerate(names):
+            kind = _joint_kind(tree.shortnames[j], tree.nq[j], tree.nv[j])
             if kind is None:
                 raise ModelError(
-                    f"{shown_path(source)}: joint {shorten(names[j - 1])} is a {jm.shortname()} "
-                    f"(nq={jm.nq}, nv={jm.nv}); only revolute, prismatic and continuous joints are supported"
+                    f"{shown_path(source)}: joint {shorten(name)} is a {tree.shortnames[j]} "
+                    f"(nq={tree.nq[j]}, nv={tree.nv[j]}); only revolute, prismatic and continuous joints are supported"
                 )
-            joints.append(Joint(names[j - 1], kind, jm.idx_q, jm.idx_v, names[j - 1] in passive))
+            joints.append(Joint(name, kind, tree.idx_q[j], tree.idx_v[j], name in passive))
         self.joints: tuple[Joint, ...] = tuple(joints)
-        for j in range(1, self.model.njoints):
-            inertia = self.model.inertias[j]
-            if not (np.isfinite(inertia.mass) and inertia.mass >= 0):
-                raise ModelError(f"{shown_path(source)}: the link after joint {shorten(names[j - 1])} has mass "
-                                 f"{inertia.mass:g}; "
+        for j, name in enumerate(names):
+            mass, rotational = float(tree.masses[j]), tree.rotational_inertias[j]
+            if not (np.isfinite(mass) and mass >= 0):
+                raise ModelError(f"{shown_path(source)}: the link after joint {shorten(name)} has mass "
+                                 f"{mass:g}; "
                                  "a mass must be >= 0")
-            eig = np.linalg.eigvalsh(0.5 * (inertia.inertia + inertia.inertia.T))
+            eig = np.linalg.eigvalsh(0.5 * (rotational + rotational.T))
             if not (np.all(np.isfinite(eig)) and eig.min() >= -1e-12 * max(1.0, abs(eig).max())):
-                raise ModelError(f"{shown_path(source)}: the link after joint {shorten(names[j - 1])} has an "
+                raise ModelError(f"{shown_path(source)}: the link after joint {shorten(name)} has an "
                                  "inertia tensor that is not "
                                  f"positive semi-definite (eigenvalues {', '.join(f'{v:.3g}' for v in eig)})")
 
+        damping = np.array(tree.damping, dtype=float)
         for name, value in _per_joint(source, names, "friction", friction, 0.0, limits.FRICTION).items():
-            self.model.damping[self.joint(name).idx_v] = value
+            damping[self.joint(name).idx_v] = value
         self.mass_scale = _per_joint(source, names, "mass_scale", mass_scale, *limits.MASS_SCALE)
+        masses, rotational_inertias = tree.masses.copy(), tree.rotational_inertias.copy()
         for name, factor in self.mass_scale.items():
-            j = names.index(name) + 1
-            inertia = self.model.inertias[j]
-            self.model.inertias[j] = pin.Inertia(inertia.mass * factor, inertia.lever, inertia.inertia * factor)
+            j = names.index(name)
+            masses[j] *= factor
+            rotational_inertias[j] *= factor
         for joint in self.joints:
-            damping = float(self.model.damping[joint.idx_v])
-            if not (np.isfinite(damping) and 0 <= damping <= limits.FRICTION):
+            value = float(damping[joint.idx_v])
+            if not (np.isfinite(value) and 0 <= value <= limits.FRICTION):
                 raise ModelError(f"{shown_path(source)}: joint {shorten(joint.name)} has "
-                                 f"<dynamics damping=\"{damping:g}\"> in the URDF; viscous friction must be in "
+                                 f"<dynamics damping=\"{value:g}\"> in the URDF; viscous friction must be in "
                                  f"[0, {limits.FRICTION:g}] (robot.friction overrides it)")
+        g = tree.gravity
         if gravity is not None:
             try:
                 g = np.asarray(gravity, dtype=float)
@@ -248,12 +287,14 @@ class Robot:
             if g.shape != (3,) or not np.all(np.isfinite(g)):
                 raise ModelError(f"{shown_path(source)}: gravity must be three finite numbers, got {shorten(gravity)}",
                                  "gravity", gravity)
-            self.model.gravity.linear = g
-        self.data = self.model.createData()
+        self.tree = replace(tree, damping=damping, masses=masses, rotational_inertias=rotational_inertias,
+                            gravity=np.array(g, dtype=float))
+        self._model = None if model is None else self._applied(model)
+        self._data = None
 
         self.active_joints = tuple(j for j in self.joints if not j.passive)
         self.passive_joints = tuple(j for j in self.joints if j.passive)
-        self.nv = self.model.nv
+        self.nv = self.tree.nv_total
         self.m = len(self.active_joints)
         self.n_passive = len(self.passive_joints)
         self.state_dim = 2 * self.nv
@@ -277,11 +318,48 @@ class Robot:
         self._lin_v = np.array([j.idx_v for j in linear], dtype=int)
         self._circ_q = np.array([j.idx_q for j in circular], dtype=int)
         self._circ_v = np.array([j.idx_v for j in circular], dtype=int)
-        self._q = pin.neutral(self.model)
-        self.damping = np.array(self.model.damping, dtype=float)
+        self._q = np.zeros(self.tree.nq_total)  # Pinocchio's neutral configuration
+        self._q[self._circ_q] = 1.0  # (cos, sin) of a continuous joint's zero angle
+        self.damping = self.tree.damping.copy()
         self.damping.setflags(write=False)
         self.damping_b = self.damping[self.idx_b].copy()
         self.damping_a = self.damping[self.idx_a].copy()
+
+    def _applied(self, model):
+        """``model`` (this robot's own copy) with the tree's friction, mass scales and gravity."""
+        import pinocchio as pin
+
+        model.damping[:] = self.tree.damping
+        for name in self.mass_scale:
+            j = model.getJointId(name)
+            k = j - 1
+            model.inertias[j] = pin.Inertia(float(self.tree.masses[k]), model.inertias[j].lever,
+                                            np.array(self.tree.rotational_inertias[k]))
+        model.gravity.linear = self.tree.gravity
+        return model
+
+    @property
+    def model(self) -> "pin.Model":
+        """The ``pinocchio.Model`` (with this robot's friction, mass scales and gravity), built
+        on first use from the URDF document the tree was read from."""
+        if self._model is None:
+            xml = self._xml
+            assert xml is not None
+            import pinocchio as pin
+
+            model = _parsed(self.source, lambda: pin.buildModelFromXML(xml))
+            if tuple(model.names[j] for j in range(1, model.njoints)) != self.tree.names:  # pragma: no cover
+                raise ModelError(f"{shown_path(self.source)}: Pinocchio's Python parser read other joints "
+                                 "than its compiled one")
+            self._model = self._applied(model)
+        return self._model
+
+    @property
+    def data(self) -> "pin.Data":
+        """Pinocchio's data of :attr:`model` (built with it)."""
+        if self._data is None:
+            self._data = self.model.createData()
+        return self._data
 
     # ----------------------------------------------------------------------------------------
     @classmethod
@@ -297,7 +375,16 @@ class Robot:
         if not isinstance(urdf, (str, os.PathLike)):
             raise ModelError.of("urdf", urdf, f"must be a URDF file path or {EXAMPLE_ROBOT_DATA_PREFIX}NAME")
         urdf = os.fspath(urdf)
-        return cls(load_model(urdf), passive, friction=friction, gravity=gravity, source=urdf, mass_scale=mass_scale)
+        xml = read_urdf(urdf)
+        tree = _parsed(urdf, lambda: BodyTree.from_xml(xml))
+        if tree is None:  # no compiled kernel: Pinocchio's Python parser
+            import pinocchio as pin
+
+            model = _parsed(urdf, lambda: pin.buildModelFromXML(xml))
+            return cls(model, passive, friction=friction, gravity=gravity, source=urdf, mass_scale=mass_scale)
+        robot = cls.__new__(cls)
+        robot._setup(tree, None, xml, passive, friction, gravity, urdf, mass_scale)
+        return robot
 
     def joint(self, name: str) -> Joint:
         """The joint called ``name``."""
@@ -315,7 +402,7 @@ class Robot:
 
     @property
     def gravity(self) -> np.ndarray:
-        return np.array(self.model.gravity.linear)
+        return self.tree.gravity.copy()
 
     @property
     def state_labels(self) -> list[str]:
@@ -371,11 +458,12 @@ class Robot:
         instance); without one, the point twice as far as the last link's centre of mass, which
         is the end of a uniform rod.
         """
-        last = self.model.njoints - 1
-        offsets = [f.placement.translation for f in self.model.frames if f.parentJoint == last]
+        tree = self.tree
+        last = tree.njoints
+        offsets = [p[:3, 3] for p, parent in zip(tree.frame_placements, tree.frame_parents) if parent == last]
         offset = max(offsets, key=np.linalg.norm, default=np.zeros(3))
         if np.linalg.norm(offset) < 1e-9:
-            offset = 2.0 * np.array(self.model.inertias[last].lever)
+            offset = 2.0 * tree.levers[last - 1]
         return last, np.array(offset, dtype=float)
 
     def link_points(self, theta: np.ndarray) -> tuple[np.ndarray, list[tuple[int, int]]]:
@@ -385,6 +473,8 @@ class Robot:
             ``(points, segments)``: points (njoints + 1, 3), the world origin first and the end
             effector last; segments as index pairs (parent, child) of the links.
         """
+        import pinocchio as pin
+
         q = self.configuration(np.asarray(theta, float))
         pin.forwardKinematics(self.model, self.data, q)
         points = [np.array(self.data.oMi[j].translation) for j in range(self.model.njoints)]
@@ -395,10 +485,24 @@ class Robot:
         segments.append((joint, len(points) - 1))
         return np.array(points), segments
 
+    def mass_matrix(self, x: np.ndarray) -> np.ndarray:
+        """The joint-space inertia M(q) at the configuration of state x (CRBA, symmetric): by the
+        compiled kernel where it is built, else by Pinocchio's Python bindings."""
+        from .kernel import select
+
+        x = np.asarray(x, dtype=float)
+        compiled = select(self, "auto")
+        if compiled is not None:
+            return np.array(compiled.mass_matrix(x))
+        import pinocchio as pin
+
+        theta, _ = self.split(x)
+        M = np.array(pin.crba(self.model, self.data, self.configuration(theta)))
+        return np.triu(M) + np.triu(M, 1).T
+
     def check_inertia(self, x: np.ndarray) -> None:
         """Refuse a robot whose passive-joint inertia M_bb is singular at state x."""
-        theta, _ = self.split(np.asarray(x, dtype=float))
-        M = pin.crba(self.model, self.data, self.configuration(theta))
+        M = self.mass_matrix(x)
         Mbb = M[np.ix_(self.idx_b, self.idx_b)]
         eig = np.linalg.eigvalsh(0.5 * (Mbb + Mbb.T))
         scale = max(np.abs(np.diag(M)).max(), 1e-300)

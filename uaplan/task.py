@@ -26,7 +26,7 @@ from .kernel import KERNELS
 from .horizon import FreeHorizon
 from .objective import TERMS, Objective
 from .problem import Problem, SolverSettings
-from .robot import EXAMPLE_ROBOT_DATA_PREFIX, Robot, load_model
+from .robot import EXAMPLE_ROBOT_DATA_PREFIX, Robot
 from .tracking import INPUTS, TrackingSettings, TrackingWeights
 
 TOP_KEYS = ("robot", "horizon", "start", "goal", "obstacles", "bounds", "control", "objective", "solver",
@@ -501,12 +501,8 @@ class RobotCache:
 
 def _load_robot(urdf, passive, friction, gravity, mass_scale=None) -> Robot:
     try:
-        model = load_model(urdf)
-    except ModelError as e:
-        raise TaskError("robot.urdf", urdf, str(e)) from e
-    try:
-        return Robot(model, passive, friction=friction, gravity=gravity, source=urdf, mass_scale=mass_scale)
-    except ModelError as e:
+        return Robot.from_urdf(urdf, passive, friction=friction, gravity=gravity, mass_scale=mass_scale)
+    except ModelError as e:  # (a URDF that does not parse names no argument: robot.urdf)
         raise _task_error(e, "robot", "robot.urdf", urdf) from e
 
 
@@ -679,15 +675,15 @@ def _article(word: str) -> str:
 
 def _urdf_limits(robot: Robot, joint, quantity: str, key: str) -> tuple[float, float]:
     """The URDF's <limit> of a joint: lower/upper for positions, +-velocity, +-effort."""
-    model = robot.model
+    tree = robot.tree
     if quantity == "position":
         if joint.kind == "continuous":
             raise TaskError(key, True, f"joint {joint.name!r} is continuous: its URDF has no position limits")
-        lower, upper = float(model.lowerPositionLimit[joint.idx_q]), float(model.upperPositionLimit[joint.idx_q])
+        lower, upper = float(tree.lower[joint.idx_q]), float(tree.upper[joint.idx_q])
     elif quantity == "acceleration":
         raise TaskError(key, True, "a URDF has no acceleration limits; give lower/upper")
     else:
-        limit = float((model.velocityLimit if quantity == "velocity" else model.effortLimit)[joint.idx_v])
+        limit = float((tree.velocity if quantity == "velocity" else tree.effort)[joint.idx_v])
         lower, upper = -limit, limit
     if not (math.isfinite(lower) and math.isfinite(upper) and lower < upper):
         tag = {"position": "lower/upper", "velocity": "velocity", "torque": "effort"}[quantity]

@@ -2,10 +2,11 @@
 
 The continuous control u(t) = P(t) lambda is applied to the system (5) with the adaptive DOP853
 at tight tolerances: scipy's on the Python model, or the same algorithm in the compiled kernel
-(about ten times faster; its dynamics are first spot-checked against the Python model, and scipy
-takes over where they disagree).  The terminal error and each bound's worst value are measured on
-that trajectory, sampled densely (control and torque bounds on the same samples, the torques by
-the feedback law (3)).  This report, not the penalty, tells whether a plan is real.
+(about ten times faster; its dynamics are first spot-checked on the motion against Pinocchio's
+ABA, :func:`uaplan.kernel.agrees`, and scipy takes over where they disagree).  The terminal error
+and each bound's worst value are measured on that trajectory, sampled densely (control and torque
+bounds on the same samples, the torques by the feedback law (3)).  This report, not the penalty,
+tells whether a plan is real.
 """
 
 from __future__ import annotations
@@ -120,7 +121,7 @@ def verify(problem, lam: np.ndarray, method: str = "auto") -> Verification:
         problem: The :class:`~uaplan.problem.Problem`.
         lam: Control parameters lambda (s,).
         method: ``scipy`` (scipy's DOP853 on the Python model), ``compiled`` (the same algorithm
-            in the compiled kernel, its dynamics spot-checked against the Python model) or
+            in the compiled kernel, its dynamics spot-checked against Pinocchio's ABA) or
             ``auto``: compiled where the kernel is built, the problem's ``solver.kernel`` allows
             it and the basis has a compiled form; else scipy.
     """
@@ -161,8 +162,8 @@ def verify(problem, lam: np.ndarray, method: str = "auto") -> Verification:
         failure = None if failure is None else _over_budget(failure)
         message = failure or "compiled DOP853 (scipy's algorithm) reached the horizon"
         controls = basis.values(t[SPOT_CHECKS]) @ coefficients.T
-        if failure is None and not agrees(kernel, system, x[SPOT_CHECKS], controls):
-            kernel = None  # the compiled model disagrees with the Python one: trust scipy on the latter
+        if failure is None and not agrees(kernel, x[SPOT_CHECKS], controls):
+            kernel = None  # the compiled dynamics fail their check against ABA: trust scipy on the Python model
     if kernel is None:
         from scipy.integrate import solve_ivp  # here only: importing scipy.integrate costs ~0.5 s
 
@@ -225,7 +226,7 @@ def _failed(problem, t: np.ndarray, message: str) -> Verification:
 
 
 #: Samples (indices into the sample grid) at which the compiled dynamics are checked against
-#: the Python model (:func:`uaplan.kernel.agrees`) before the compiled re-simulation is trusted.
+#: Pinocchio's ABA (:func:`uaplan.kernel.agrees`) before the compiled re-simulation is trusted.
 SPOT_CHECKS = np.array([0, 2001, 7001, 12001, 17001, 20000])
 
 

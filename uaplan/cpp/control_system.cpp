@@ -2,6 +2,7 @@
 #include "control_system.hpp"
 
 #include <pinocchio/multibody.hpp>
+#include <pinocchio/algorithm/aba.hpp>
 #include <pinocchio/algorithm/crba.hpp>
 #include <pinocchio/algorithm/rnea.hpp>
 #include <pinocchio/algorithm/rnea-derivatives.hpp>
@@ -91,10 +92,8 @@ ControlSystem::ControlSystem(const std::vector<int>& kinds, const Matrix& axes, 
 
 ControlSystem::~ControlSystem() = default;
 
-void ControlSystem::dynamics(const Vector& x, const Vector& u, Vector& dx, bool jacobian, bool torque) {
+void ControlSystem::configure(const Vector& x) {
   Model& p = *model_;
-  pinocchio::Data& data = p.data;
-  const IndexVector &idx_a = p.idx_a, &idx_b = p.idx_b;
   for (Index i = 0; i < nv_; ++i) {
     p.theta[i] = x[p.pos_in_x[i]];
     p.v[i] = x[p.vel_in_x[i]];
@@ -108,6 +107,34 @@ void ControlSystem::dynamics(const Vector& x, const Vector& u, Vector& dx, bool 
       p.q[iq] = p.theta[j];
     }
   }
+}
+
+Matrix ControlSystem::mass_matrix(const Vector& x) {
+  Model& p = *model_;
+  configure(x);
+  pinocchio::crba(p.model, p.data, ConstRef(p.q));
+  p.data.M.triangularView<Eigen::StrictlyLower>() = p.data.M.transpose().triangularView<Eigen::StrictlyLower>();
+  return p.data.M;
+}
+
+Vector ControlSystem::articulated_dynamics(const Vector& x, const Vector& u) {
+  Model& p = *model_;
+  Vector dx(n_);
+  dynamics(x, u, dx, false, true);  // tau_ of (3)
+  Vector tau = Vector::Zero(nv_);
+  for (Index k = 0; k < m_; ++k) tau[p.idx_a[k]] = tau_[k] - p.damping_a[k] * p.v[p.idx_a[k]];
+  for (Index k = 0; k < nb_; ++k) tau[p.idx_b[k]] = -p.damping_b[k] * p.v[p.idx_b[k]];
+  const Vector ddq = pinocchio::aba(p.model, p.data, ConstRef(p.q), ConstRef(p.v), ConstRef(tau));
+  for (Index k = 0; k < m_; ++k) dx[m_ + k] = ddq[p.idx_a[k]];
+  for (Index k = 0; k < nb_; ++k) dx[2 * m_ + nb_ + k] = ddq[p.idx_b[k]];
+  return dx;
+}
+
+void ControlSystem::dynamics(const Vector& x, const Vector& u, Vector& dx, bool jacobian, bool torque) {
+  Model& p = *model_;
+  pinocchio::Data& data = p.data;
+  const IndexVector &idx_a = p.idx_a, &idx_b = p.idx_b;
+  configure(x);
   p.acc.setZero();
   for (Index k = 0; k < m_; ++k) p.acc[idx_a[k]] = u[k];
   pinocchio::crba(p.model, data, ConstRef(p.q));

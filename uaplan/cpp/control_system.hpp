@@ -32,6 +32,14 @@ class ControlSystem {
   // the actuator torques tau of (3) (tau()) and, when jacobian, d tau/dx and d tau/du.
   void dynamics(const Vector& x, const Vector& u, Vector& dx, bool jacobian, bool torque = false);
 
+  // Pinocchio's articulated-body algorithm (ABA) on the same model, fed the torques (3) that
+  // dynamics() computes for (x, u) and the friction: x' again by another algorithm than the
+  // CRBA, RNEA and Schur solve of dynamics(), for the kernel's self-check (kernel.py).
+  Vector articulated_dynamics(const Vector& x, const Vector& u);
+
+  // The joint-space inertia matrix M(q) at the configuration of state x (nv x nv, model order).
+  Matrix mass_matrix(const Vector& x);
+
   Index state_dim() const { return n_; }
   Index control_dim() const { return m_; }
   Index passive_dim() const { return nb_; }
@@ -43,6 +51,7 @@ class ControlSystem {
 
  private:
   struct Model;  // Pinocchio's model, data and work buffers (control_system.cpp)
+  void configure(const Vector& x);  // the model's q and v of state x
   std::unique_ptr<Model> model_;
   Index nv_ = 0, n_ = 0, m_ = 0, nb_ = 0;
   Vector tau_;

@@ -1,5 +1,5 @@
 // Twin of kernel.py: the Python module uaplan._kernel, binding the compiled kernel's concepts
-// (one file each: control_system, penalty, costs, bases, end_point_map, dop853).
+// (one file each: control_system, penalty, costs, bases, end_point_map, dop853, body_tree).
 //
 // The kind codes that cross the boundary are defined once, in the concepts' headers, and exported
 // here by the names uaplan uses (JOINT_KINDS, BOUND_KINDS, COST_KINDS, BASIS_KINDS); kernel.py
@@ -9,6 +9,7 @@
 #include <pybind11/stl.h>
 
 #include "bases.hpp"
+#include "body_tree.hpp"
 #include "control_system.hpp"
 #include "costs.hpp"
 #include "dop853.hpp"
@@ -75,16 +76,53 @@ class Kernel {
     return tau;
   }
 
-  // x' = f(x) + G(x) u at one state (for the spot check against the Python model).
+  // x' = f(x) + G(x) u at one state (for the spot checks, kernel.py).
   Vector derivative(const Vector& x, const Vector& u) {
     Vector dx(system_.state_dim());
     system_.dynamics(x, u, dx, false, false);
     return dx;
   }
 
+  // x' at one state by Pinocchio's ABA fed the torques (3): the self-check of derivative().
+  Vector articulated_derivative(const Vector& x, const Vector& u) { return system_.articulated_dynamics(x, u); }
+
+  // M(q) at the configuration of state x.
+  Matrix mass_matrix(const Vector& x) { return system_.mass_matrix(x); }
+
  private:
   ControlSystem system_;
 };
+
+// A URDF document as BodyTree's fields (body_tree.py), by Pinocchio's parser.
+py::dict urdf_fields(const std::string& xml) {
+  const BodyTreeArrays t = uaplan::read_urdf(xml);
+  py::dict out;
+  out["names"] = t.names;
+  out["shortnames"] = t.shortnames;
+  out["nq"] = t.nq;
+  out["nv"] = t.nv;
+  out["idx_q"] = t.idx_q;
+  out["idx_v"] = t.idx_v;
+  out["parents"] = t.parents;
+  out["placements"] = t.placements;
+  out["masses"] = t.masses;
+  out["levers"] = t.levers;
+  out["rotational_inertias"] = t.rotational_inertias;
+  out["axes"] = t.axes;
+  out["damping"] = t.damping;
+  out["armature"] = t.armature;
+  out["rotor_inertia"] = t.rotor_inertia;
+  out["lower"] = t.lower;
+  out["upper"] = t.upper;
+  out["velocity"] = t.velocity;
+  out["effort"] = t.effort;
+  out["gravity"] = t.gravity;
+  out["frame_names"] = t.frame_names;
+  out["frame_types"] = t.frame_types;
+  out["frame_parents"] = t.frame_parents;
+  out["frame_placements"] = t.frame_placements;
+  return out;
+}
 
 }  // namespace
 }  // namespace uaplan
@@ -110,8 +148,9 @@ PYBIND11_MODULE(_kernel, module) {
   module.attr("BOUND_KINDS") = bounds;
   module.attr("COST_KINDS") = costs;
   module.attr("BASIS_KINDS") = bases;
-  // The version of integrate()'s arguments (2: the free horizon's horizon_rate), checked by kernel.py.
-  module.attr("ABI") = 2;
+  // The version of the module's interface, checked by kernel.py (2: integrate()'s horizon_rate;
+  // 3: read_urdf, articulated_derivative and mass_matrix).
+  module.attr("ABI") = 3;
   py::class_<Kernel>(module, "Kernel")
       .def(py::init<const std::vector<int>&, const Matrix&, const std::vector<int>&, const std::vector<Matrix>&,
                     const Vector&, const Matrix&, const std::vector<Matrix>&, const Vector&, const Vector&,
@@ -120,5 +159,9 @@ PYBIND11_MODULE(_kernel, module) {
       .def("integrate", &Kernel::integrate)
       .def("resimulate", &Kernel::resimulate)
       .def("torques", &Kernel::torques)
-      .def("derivative", &Kernel::derivative);
+      .def("derivative", &Kernel::derivative)
+      .def("articulated_derivative", &Kernel::articulated_derivative)
+      .def("mass_matrix", &Kernel::mass_matrix);
+  module.attr("HAS_URDF_READER") = has_urdf_reader();
+  module.def("read_urdf", &urdf_fields);
 }
