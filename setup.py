@@ -4,7 +4,9 @@ The kernel (``uaplan/cpp/``, one file per concept) needs only Pinocchio's header
 ``pin`` wheel ships, plus Eigen's (``cmeel-eigen``) and pybind11: all are build requirements.
 Pinocchio's algorithms come precompiled from the wheel's ``libpinocchio_default`` (declared
 ``extern`` by ``PINOCCHIO_ENABLE_TEMPLATE_INSTANTIATION``) when the wheel has it, which cuts the
-build from minutes to about a minute; the files compile side by side.
+build from minutes to about a minute; the files compile side by side.  Where the wheel also has
+``libpinocchio_parsers``, the kernel links it for its URDF reader (``cpp/body_tree.cpp``), so
+that a plain solve needs no Pinocchio Python bindings.
 
 If the headers cannot be found or the compiler fails, uaplan installs without the kernel and
 runs its Python reference kernel, unless ``UAPLAN_REQUIRE_KERNEL=1``, which makes the install
@@ -62,6 +64,7 @@ class OptionalBuildExt(build_ext):
         if found is None:
             return self._failed("Pinocchio/Eigen headers or pybind11 not found", started)
         include, lib = found
+        reader = lib is not None and bool(glob.glob(os.path.join(lib, "libpinocchio_parsers.so*")))
         for extension in self.extensions:
             extension.include_dirs.extend(include)
             if lib is not None:  # Pinocchio's algorithms from the wheel's library, not compiled again
@@ -70,15 +73,16 @@ class OptionalBuildExt(build_ext):
                 # found beside the installed package (site-packages/cmeel.prefix/lib), else where it was
                 extension.runtime_library_dirs.extend(["$ORIGIN/../cmeel.prefix/lib", lib])
                 extension.libraries.append("pinocchio_default")
-                if glob.glob(os.path.join(lib, "libpinocchio_parsers.so*")):  # the URDF reader (body_tree.cpp)
+                if reader:  # the URDF reader (body_tree.cpp)
                     extension.define_macros.append(("UAPLAN_WITH_URDF_READER", None))
                     extension.libraries.append("pinocchio_parsers")
         try:
             super().run()
         except Exception as e:
             return self._failed(f"{type(e).__name__}: {e}", started)
-        return self._record("built", "libpinocchio_default linked" if lib else "Pinocchio instantiated in the kernel",
-                            started)
+        linked = "libpinocchio_default and libpinocchio_parsers linked (the URDF reader)" if reader else \
+            "libpinocchio_default linked"
+        return self._record("built", linked if lib else "Pinocchio instantiated in the kernel", started)
 
     def build_extensions(self):
         """The kernel's files compiled side by side, one job per core (UAPLAN_BUILD_JOBS=N to

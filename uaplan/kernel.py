@@ -146,7 +146,9 @@ def describe() -> str:
     built = (f"built in {record['seconds']:g} s on {record.get('date', '?')}"
              if record.get("outcome") == "built" and isinstance(record.get("seconds"), (int, float)) else "")
     if _kernel is not None:
-        return "compiled (uaplan._kernel" + (f", {built}" if built else "") + ")"
+        reader = "" if urdf_reader() is not None else \
+            "; without its URDF reader, which needs Pinocchio >= 4: the Python bindings parse URDFs"
+        return "compiled (uaplan._kernel" + (f", {built}" if built else "") + reader + ")"
     reason = {"failed": f"its build failed: {str(record.get('reason', ''))[:300]}",
               "skipped": "its build was skipped (UAPLAN_NO_KERNEL)",
               "built": f"it was built ({built}) but does not load or does not match these sources"
