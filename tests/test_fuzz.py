@@ -399,3 +399,51 @@ def test_sizes_refused_in_a_memory_limited_process(tmp_path, path, value):
     assert run.returncode == 2, run.stderr
     assert "Traceback" not in run.stderr and len(run.stderr) < 1000
     assert time.monotonic() - started < 60
+
+
+# ---- the kernel's URDF reader ------------------------------------------------------------------
+#: Hostile edits of a valid URDF: truncation, a byte changed, an attribute's value replaced.
+URDF_VALUES = ["nan", "inf", "-1e308", "1e400", "", "x", "0 0", "1 2 3 4", "-0", "1e-320", "\x00", "\u00e9" * 50]
+
+
+@settings(max_examples=60, derandomize=True, deadline=None, suppress_health_check=list(HealthCheck))
+@given(cut=st.integers(0, 4000), flip=st.integers(0, 4000), byte=st.integers(0, 255),
+       attribute=st.sampled_from(["xyz", "rpy", "value", "ixx", "iyy", "mass", "damping", "lower", "effort"]),
+       value=st.sampled_from(URDF_VALUES), kind=st.sampled_from(["cut", "flip", "value"]))
+def test_a_mutated_urdf_reads_as_the_python_bindings_read_it_or_is_refused(tmp_path_factory, cut, flip, byte,
+                                                                         attribute, value, kind):
+    """The compiled reader on hostile URDF text: the same tree as Pinocchio's Python parser, or a
+    ModelError from both (never a crash, never an answer where the bindings refuse)."""
+    import re
+
+    from uaplan import ModelError, Robot
+    from uaplan.body_tree import FIELDS
+    from uaplan.kernel import urdf_reader
+
+    if urdf_reader() is None:
+        pytest.skip("the compiled kernel with its URDF reader is not built")
+    import pinocchio as pin
+
+    text = open(os.path.join(URDF, "rr.urdf"), encoding="utf-8").read()
+    if kind == "cut":
+        text = text[:cut % (len(text) + 1)]
+    elif kind == "flip":
+        i = flip % len(text)
+        text = text[:i] + chr(byte) + text[i + 1:]
+    else:
+        text = re.sub(rf'{attribute}="[^"]*"', f'{attribute}="{value}"', text, count=1)
+    path = tmp_path_factory.mktemp("urdf") / "r.urdf"
+    path.write_text(text, encoding="utf-8", errors="replace")
+    try:
+        compiled = Robot.from_urdf(str(path), ["elbow"])
+    except ModelError:
+        compiled = None
+    try:
+        reference = Robot(pin.buildModelFromXML(path.read_text(encoding="utf-8", errors="replace")), ["elbow"])
+    except (ModelError, ValueError, RuntimeError):
+        reference = None
+    assert (compiled is None) == (reference is None)
+    if compiled is not None and reference is not None:
+        for name in FIELDS:
+            a, b = getattr(compiled.tree, name), getattr(reference.tree, name)
+            assert a == b if isinstance(a, tuple) else np.array_equal(a, b, equal_nan=True), name

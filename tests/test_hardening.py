@@ -612,3 +612,17 @@ def test_an_objective_task_whose_first_motion_is_not_finite_reports_it(tmp_path,
     assert main(["solve", str(task), "-o", str(tmp_path / "r.npz")]) == 1
     out = capsys.readouterr().out
     assert "diverged" in out and "re-simulation: the motion is not finite" in out
+
+
+def test_an_inertia_near_the_largest_float_is_refused_not_raised(tmp_path):
+    """iyy = -1e308 made LAPACK's eigenvalue solver fail to converge (a LinAlgError traceback):
+    the tensor is now judged on its eigenvalues scaled to its largest entry."""
+    import re
+
+    from uaplan import ModelError, Robot
+
+    text = open(os.path.join(URDF, "rr.urdf")).read()
+    bad = tmp_path / "r.urdf"
+    bad.write_text(re.sub(r'iyy="[^"]*"', 'iyy="-1e308"', text, count=1))
+    with pytest.raises(ModelError, match="not positive semi-definite"):
+        Robot.from_urdf(str(bad), ["elbow"])

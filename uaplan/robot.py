@@ -183,6 +183,21 @@ def load_model(urdf: str) -> "pin.Model":
     return _parsed(urdf, lambda: pin.buildModelFromXML(xml))
 
 
+def _eigenvalues(inertia: np.ndarray) -> np.ndarray:
+    """The eigenvalues of a symmetric 3 x 3 inertia tensor, computed on it scaled to its largest
+    entry (a URDF's 1e308 overflows LAPACK's own scaling); NaN where an entry is not finite."""
+    scale = float(np.abs(inertia).max()) if inertia.size else 0.0
+    if not np.isfinite(scale):
+        return np.full(3, np.nan)
+    if scale == 0.0:
+        return np.zeros(3)
+    unit = inertia / scale
+    try:
+        return np.linalg.eigvalsh(0.5 * (unit + unit.T)) * scale
+    except np.linalg.LinAlgError:  # pragma: no cover - a finite symmetric 3 x 3 converges
+        return np.full(3, np.nan)
+
+
 class Robot:
     """A Pinocchio model with passive joints, viscous friction and gravity.
 
@@ -257,7 +272,7 @@ class Robot:
                 raise ModelError(f"{shown_path(source)}: the link after joint {shorten(name)} has mass "
                                  f"{mass:g}; "
                                  "a mass must be >= 0")
-            eig = np.linalg.eigvalsh(0.5 * (rotational + rotational.T))
+            eig = _eigenvalues(rotational)
             if not (np.all(np.isfinite(eig)) and eig.min() >= -1e-12 * max(1.0, abs(eig).max())):
                 raise ModelError(f"{shown_path(source)}: the link after joint {shorten(name)} has an "
                                  "inertia tensor that is not "
