@@ -180,3 +180,16 @@ def test_the_spot_checks_points_are_spread_and_the_same_on_every_call():
     np.testing.assert_array_equal(points, spread(64, 5))
     assert np.abs(np.corrcoef(points.T) - np.eye(5)).max() < 0.2  # no two coordinates move together
     assert np.all(points.std(axis=0) > 0.5)  # a uniform spread over [-1, 1]: std 0.577
+
+
+def test_the_wheels_libraries_are_found_without_importing_pinocchio(tmp_path):
+    """A checkout's kernel has its build environment's folder in its run path; kernel.py then
+    loads the pin wheel's libraries from the folder above the ``pinocchio`` package."""
+    import subprocess
+    import sys
+
+    code = ("import sys\nfrom uaplan import kernel\nprint(kernel._load_libraries(), 'pinocchio' in sys.modules, "
+            "kernel.urdf_reader() is not None)")
+    run = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, cwd=str(tmp_path), timeout=120)
+    assert run.returncode == 0, run.stderr
+    assert run.stdout.split() == ["True", "False", "True"]
