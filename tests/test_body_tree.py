@@ -54,6 +54,8 @@ def test_a_robot_read_by_the_kernel_builds_the_same_pinocchio_model_when_asked()
     for name in FIELDS:
         a, b = getattr(robot.tree, name), getattr(reference.tree, name)
         assert a == b if isinstance(a, tuple) else np.array_equal(a, b), name
+    with pytest.raises(ValueError, match="read-only"):
+        robot.tree.masses[0] = 2.0
     model = robot.model
     np.testing.assert_array_equal(model.damping, reference.model.damping)
     np.testing.assert_array_equal(model.gravity.linear, reference.model.gravity.linear)

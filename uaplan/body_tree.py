@@ -61,6 +61,12 @@ class BodyTree:
     frame_parents: tuple[int, ...]
     frame_placements: np.ndarray
 
+    def __post_init__(self):
+        for name in FIELDS:  # frozen, its arrays too (a robot replaces them, never edits them)
+            value = getattr(self, name)
+            if isinstance(value, np.ndarray):
+                value.setflags(write=False)
+
     @classmethod
     def from_fields(cls, fields: dict[str, Any]) -> "BodyTree":
         """A tree from its fields (the kernel's ``read_urdf`` dictionary), as arrays and tuples."""
