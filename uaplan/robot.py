@@ -175,12 +175,16 @@ def read_urdf(urdf: str) -> str:
     return data.decode("utf-8", "replace")
 
 
-def load_model(urdf: str) -> "pin.Model":
-    """Pinocchio's model of a URDF given as a file path or as ``example-robot-data:NAME``."""
+def _python_model(urdf: str, xml: str) -> "pin.Model":
+    """Pinocchio's model of the URDF text ``xml`` (read from ``urdf``) by its Python bindings."""
     import pinocchio as pin
 
-    xml = read_urdf(urdf)
     return _parsed(urdf, lambda: pin.buildModelFromXML(xml))
+
+
+def load_model(urdf: str) -> "pin.Model":
+    """Pinocchio's model of a URDF given as a file path or as ``example-robot-data:NAME``."""
+    return _python_model(urdf, read_urdf(urdf))
 
 
 def _eigenvalues(inertia: np.ndarray) -> np.ndarray:
@@ -358,11 +362,8 @@ class Robot:
         """The ``pinocchio.Model`` (with this robot's friction, mass scales and gravity), built
         on first use from the URDF document the tree was read from."""
         if self._model is None:
-            xml = self._xml
-            assert xml is not None
-            import pinocchio as pin
-
-            model = _parsed(self.source, lambda: pin.buildModelFromXML(xml))
+            assert self._xml is not None
+            model = _python_model(self.source, self._xml)
             if tuple(model.names[j] for j in range(1, model.njoints)) != self.tree.names:  # pragma: no cover
                 raise ModelError(f"{shown_path(self.source)}: Pinocchio's Python parser read other joints "
                                  "than its compiled one")
@@ -393,10 +394,8 @@ class Robot:
         xml = read_urdf(urdf)
         tree = _parsed(urdf, lambda: BodyTree.from_xml(xml))
         if tree is None:  # no compiled kernel: Pinocchio's Python parser
-            import pinocchio as pin
-
-            model = _parsed(urdf, lambda: pin.buildModelFromXML(xml))
-            return cls(model, passive, friction=friction, gravity=gravity, source=urdf, mass_scale=mass_scale)
+            return cls(_python_model(urdf, xml), passive, friction=friction, gravity=gravity, source=urdf,
+                       mass_scale=mass_scale)
         robot = cls.__new__(cls)
         robot._setup(tree, None, xml, passive, friction, gravity, urdf, mass_scale)
         return robot
