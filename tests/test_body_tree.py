@@ -34,13 +34,9 @@ def _python_tree(urdf: str) -> BodyTree:
 @pytest.mark.parametrize("urdf", URDFS, ids=os.path.basename)
 def test_the_kernels_tree_equals_the_python_models_field_by_field(urdf):
     compiled, python = BodyTree.from_xml(read_urdf(urdf)), _python_tree(urdf)
-    for name in FIELDS:
-        a, b = getattr(compiled, name), getattr(python, name)
-        if isinstance(a, tuple):
-            assert a == b, name
-        else:
-            assert a.shape == b.shape, name
-            np.testing.assert_array_equal(a, b, err_msg=name)
+    assert compiled.same_as(python)
+    assert not compiled.same_as(BodyTree.from_fields({**{n: getattr(python, n) for n in FIELDS},
+                                                      "masses": python.masses * 1.001}))
 
 
 def test_a_robot_read_by_the_kernel_builds_the_same_pinocchio_model_when_asked():
@@ -51,9 +47,7 @@ def test_a_robot_read_by_the_kernel_builds_the_same_pinocchio_model_when_asked()
     robot = Robot.from_urdf(path, ["elbow"], **options)
     assert robot._model is None  # not built yet
     reference = Robot(pin.buildModelFromUrdf(path), ["elbow"], source=path, **options)
-    for name in FIELDS:
-        a, b = getattr(robot.tree, name), getattr(reference.tree, name)
-        assert a == b if isinstance(a, tuple) else np.array_equal(a, b), name
+    assert robot.tree.same_as(reference.tree)
     with pytest.raises(ValueError, match="read-only"):
         robot.tree.masses[0] = 2.0
     model = robot.model

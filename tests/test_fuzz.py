@@ -417,7 +417,6 @@ def test_a_mutated_urdf_reads_as_the_python_bindings_read_it_or_is_refused(tmp_p
     import re
 
     from uaplan import ModelError, Robot
-    from uaplan.body_tree import FIELDS
     from uaplan.kernel import urdf_reader
 
     if urdf_reader() is None:
@@ -444,6 +443,4 @@ def test_a_mutated_urdf_reads_as_the_python_bindings_read_it_or_is_refused(tmp_p
         reference = None
     assert (compiled is None) == (reference is None)
     if compiled is not None and reference is not None:
-        for name in FIELDS:
-            a, b = getattr(compiled.tree, name), getattr(reference.tree, name)
-            assert a == b if isinstance(a, tuple) else np.array_equal(a, b, equal_nan=True), name
+        assert compiled.tree.same_as(reference.tree)

@@ -12,16 +12,10 @@ Python kernel, frame goals, obstacles, playback, identification).
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, fields
 from typing import Any
 
 import numpy as np
-
-#: The fields of a tree, in the order of the kernel's ``read_urdf`` dictionary.
-FIELDS = ("names", "shortnames", "nq", "nv", "idx_q", "idx_v", "parents", "placements", "masses", "levers",
-          "rotational_inertias", "axes", "damping", "armature", "rotor_inertia", "lower", "upper", "velocity",
-          "effort", "gravity", "frame_names", "frame_types", "frame_parents", "frame_placements")
-
 
 @dataclass(frozen=True, eq=False)
 class BodyTree:
@@ -120,6 +114,14 @@ class BodyTree:
             return None
         return cls.from_fields(reader(xml))
 
+    def same_as(self, other: "BodyTree") -> bool:
+        """Whether ``other`` has every field equal to this tree's (NaN equal to NaN)."""
+        for name in FIELDS:
+            a, b = getattr(self, name), getattr(other, name)
+            if not (a == b if isinstance(a, tuple) else a.shape == b.shape and np.array_equal(a, b, equal_nan=True)):
+                return False
+        return True
+
     @property
     def njoints(self) -> int:
         """The number of joints (the universe not counted)."""
@@ -132,6 +134,10 @@ class BodyTree:
     @property
     def nq_total(self) -> int:
         return int(sum(self.nq))
+
+
+#: The fields of a tree, in the order of the kernel's ``read_urdf`` dictionary.
+FIELDS = tuple(f.name for f in fields(BodyTree))
 
 
 def joint_axis(joint_model) -> np.ndarray:
