@@ -59,7 +59,7 @@ from __future__ import annotations
 
 import math
 import time
-from typing import Callable, Iterable
+from typing import Callable, Generator, Iterable, NamedTuple, TypeVar
 
 import numpy as np
 
@@ -84,6 +84,8 @@ ROW_ACTIVATION = 1e-2
 PROGRESS = 1e-3
 #: Singular values of J below this fraction of the largest are discarded.
 RCOND = 1e-13
+
+T = TypeVar("T")
 
 
 def median(values: Iterable[float]) -> float:
@@ -111,6 +113,37 @@ def _confirmed(e: np.ndarray, before: float) -> bool:
     iterations."""
     norm = float(np.linalg.norm(e))
     return math.isfinite(norm) and norm < before
+
+
+class Ending(NamedTuple):
+    """How a run of :meth:`ImbalancedJacobianPlanner.steps` ended, for its ``finish``."""
+
+    status: Status
+    #: lambda (and T for a free horizon) of the last iterate.
+    plan: np.ndarray
+    evaluation: ShootingEvaluation
+    #: (||e||, step factor, cost) per entry.
+    history: list
+    #: The objective's relative projected gradient at the end (NaN without an objective).
+    measure: float
+    #: Seconds the run took.
+    elapsed: float
+
+
+def quiet_overflow():
+    """The planner's floating-point error state: an overflowing motion is an infinite error,
+    not a warning."""
+    return np.errstate(over="ignore", invalid="ignore")
+
+
+def run(steps: Generator[None, None, T]) -> T:
+    """Drive a generator of :meth:`ImbalancedJacobianPlanner.iterations` or ``solving`` to its
+    end: what it returns."""
+    while True:
+        try:
+            next(steps)
+        except StopIteration as done:
+            return done.value
 
 
 def _least_squares(J: np.ndarray, rhs: np.ndarray) -> np.ndarray:
@@ -146,6 +179,8 @@ class ImbalancedJacobianPlanner:
         self._target = self.settings.penalty_target * self.settings.tolerance
         self._search = StepSearch(self.error, self.settings.tolerance)
         self._steps_taken = 0  # numbers the reports: iterations are steps taken
+        #: (||e||, step factor, cost) per entry of the run so far (:meth:`steps`).
+        self.history: list[tuple[float, float, float]] = []
 
     def map_for(self, problem: Problem, segments: int) -> ShootingMap:
         """The shooting map of ``problem`` (one of this planner's grids) over ``segments``,
@@ -265,6 +300,13 @@ class ImbalancedJacobianPlanner:
         ``patience``, it stops as STALLED once that many iterations have passed without lowering
         the best error by ``PROGRESS``; with ``crawl`` = (window, step), also once the median step
         factor of the last ``window`` iterations is below ``step``."""
+        return run(self.iterations(shooting, z, evaluation, history, budget, restart, patience, crawl))
+
+    def iterations(self, shooting, z, evaluation, history, budget, restart=False, patience=None,
+                   crawl=None) -> Generator[None, None, tuple]:
+        """:meth:`iterate` one step at a time: a generator that yields before every step and
+        returns what :meth:`iterate` returns, so that two iterations can run side by side, step
+        for step (:mod:`uaplan.obstacle_growth`)."""
         settings = self.settings
         e = self.error(evaluation)
         norm = float(np.linalg.norm(e))
@@ -302,6 +344,7 @@ class ImbalancedJacobianPlanner:
             if crawl is not None and taken >= crawl[0] and \
                     median(factor for _, factor, _ in history[-crawl[0]:]) < crawl[1]:
                 return Status.STALLED, z, evaluation
+            yield  # (before each step: a run that has converged ends without another turn)
             J = self.jacobian(evaluation)
             d = self.direction(J, e, z)
             rows = J.shape[0]
@@ -331,41 +374,58 @@ class ImbalancedJacobianPlanner:
         plan to the tolerance.  Where the lifted iteration gives up (stalled, or no progress for
         ``LIFTED_PATIENCE`` iterations) the paper's single shooting starts over from lambda0 with
         the iterations left; the history then holds a restart entry (step 0).
+
+        :meth:`steps` and :meth:`finish` are the same run one step at a time.
         """
+        with quiet_overflow():
+            ending = run(self.steps())
+        return self.finish(ending)
+
+    def steps(self) -> Generator[None, None, Ending]:
+        """The run of :meth:`solve` up to its result: a generator that yields before every
+        single-shooting step (the multiple-shooting phase and the objective's run are one step
+        each) and returns the :class:`Ending` for :meth:`finish`.  Each resumption is the
+        caller's to run inside :func:`quiet_overflow` (a ``with`` around a yield would leave
+        numpy's error state to whichever generator resumes next)."""
         settings, problem = self.settings, self.problem
         started = time.perf_counter()
-        with np.errstate(over="ignore", invalid="ignore"):  # an overflowing motion is an infinite error, not a warning
-            lam = problem.initial_plan  # lambda0 (and T0 for a free horizon)
-            history: list[tuple[float, float, float]] = []
-            phase = None if self.shooting_map is None else lifted_phase(self, lam, history)
-            stopped = False
-            if phase is None:  # single shooting (the paper's), or from lambda0 where the lifted map failed
-                evaluation, restart = self.end_point_map(lam, jacobian=True), False
-                if evaluation.finite and evaluation.jacobian is not None:
-                    check_gram_rank(problem, evaluation.jacobian, evaluation.final_state)
-            else:
-                lam, evaluation, restart, stopped = phase
-            if stopped:
-                status = Status.STOPPED
-            elif evaluation.finite:
-                budget = settings.max_iterations - sum(1 for _, step, _ in history if step > 0)
-                status, lam, evaluation = self.iterate(self.end_point_map, lam, evaluation, history, budget, restart)
-            else:
-                status = Status.DIVERGED
-            measure = math.nan
-            if status is Status.CONVERGED and problem.objective is not None:  # a plan: now a good one
-                if evaluation.jacobian is None:  # the last step was a forward trial
-                    evaluation = self.end_point_map(lam, jacobian=True)
-                budget = settings.max_iterations - sum(1 for _, step, _ in history if step > 0)
-                status, lam, evaluation, measure = optimize(self, lam, evaluation, history, budget)
-        elapsed = time.perf_counter() - started
+        lam = problem.initial_plan  # lambda0 (and T0 for a free horizon)
+        history: list[tuple[float, float, float]] = []
+        self.history = history  # (read where a run is dropped before its end: obstacle_growth)
+        phase = None if self.shooting_map is None else lifted_phase(self, lam, history)
+        stopped = False
+        if phase is None:  # single shooting (the paper's), or from lambda0 where the lifted map failed
+            evaluation, restart = self.end_point_map(lam, jacobian=True), False
+            if evaluation.finite and evaluation.jacobian is not None:
+                check_gram_rank(problem, evaluation.jacobian, evaluation.final_state)
+        else:
+            lam, evaluation, restart, stopped = phase
+        if stopped:
+            status = Status.STOPPED
+        elif evaluation.finite:
+            budget = settings.max_iterations - sum(1 for _, step, _ in history if step > 0)
+            status, lam, evaluation = yield from self.iterations(self.end_point_map, lam, evaluation, history,
+                                                                 budget, restart)
+        else:
+            status = Status.DIVERGED
+        measure = math.nan
+        if status is Status.CONVERGED and problem.objective is not None:  # a plan: now a good one
+            if evaluation.jacobian is None:  # the last step was a forward trial
+                evaluation = self.end_point_map(lam, jacobian=True)
+            budget = settings.max_iterations - sum(1 for _, step, _ in history if step > 0)
+            status, lam, evaluation, measure = optimize(self, lam, evaluation, history, budget)
+        return Ending(status, lam, evaluation, history, measure, time.perf_counter() - started)
+
+    def finish(self, ending: Ending) -> PlanResult:
+        """The result of a run :meth:`steps` ended: re-simulated and measured, unless the planner
+        was made without ``resimulate``."""
         problem = self.problem  # (the automatic grid may have been refined)
-        norms, steps, costs = (np.array(column, dtype=float) for column in (list(zip(*history)) or [(), (), ()]))
-        lam, horizon = problem.split_plan(lam)
+        norms, steps, costs = (np.array(column, dtype=float) for column in (list(zip(*ending.history)) or [(), (), ()]))
+        lam, horizon = problem.split_plan(ending.plan)
         planned = problem.at_horizon(horizon)  # (itself for a fixed horizon)
-        return PlanResult.build(planned, lam, evaluation.trajectory, status, norms, steps, elapsed,
+        return PlanResult.build(planned, lam, ending.evaluation.trajectory, ending.status, norms, steps, ending.elapsed,
                                 verify(planned, lam) if self.resimulate else not_resimulated(planned), costs,
-                                measure)
+                                ending.measure)
 
     def _report(self, iteration: int, norm: float, evaluation: ShootingEvaluation, alpha: float, trials: int,
                 phase: str, restart: bool = False, optimality: float = math.nan) -> bool:
