@@ -18,7 +18,9 @@ from uaplan.cli import main
 from uaplan.collision import Scene
 from uaplan.constraints import Clearance
 from uaplan.errors import ModelError, TaskError
-from uaplan.obstacle_growth import CONVERGED_ON_GRID, growing, stage_label, stage_problem
+from uaplan.discretization import unpinned
+from uaplan.obstacle_growth import (CONVERGED_ON_GRID, DROPPED, WAYS, growing, side_by_side, stage_label,
+                                     stage_problem)
 from uaplan.obstacles import Box, Capsule, Cylinder, Halfspace, Mesh, Sphere
 from uaplan.result import Status
 from uaplan.task import load_task, read_yaml, task_from_mapping
@@ -287,3 +289,149 @@ def test_check_names_the_stages_or_says_there_is_nothing_to_grow(tmp_path, capsy
     path.write_text(yaml.safe_dump(data))
     assert main(["check", str(path)]) == 0
     assert "obstacle growth: 3 stages asked for, but no clearance bound has obstacles to grow" in capsys.readouterr().out
+
+
+POST = os.path.join(EXAMPLES, "obstacles", "rr_post.yaml")
+
+
+@pytest.fixture(scope="module")
+def post_automatic():
+    """The arm past a post on uaplan's own settings: its stages start with two plans side by side."""
+    problem = task_from_mapping(unpinned(read_yaml(POST)), os.path.dirname(POST)).problem
+    reports = []
+    before = np.geterr()
+    result = uaplan.plan(problem, callback=reports.append)
+    assert np.geterr() == before  # the runs side by side leave numpy's error state as they found it
+    return problem, result, reports
+
+
+def alone(problem, settings, start=None, **changes):
+    """A stage's plan by the planner alone (solve(), one run from start to end), not side by side."""
+    from dataclasses import replace
+
+    from uaplan.planner import ImbalancedJacobianPlanner
+
+    trial = replace(problem, settings=settings.replace(**changes) if changes else settings)
+    if start is not None:
+        trial = trial.starting_from(start.lam, start.horizon)
+    return ImbalancedJacobianPlanner(trial, resimulate=False).solve()
+
+
+def test_two_plans_start_the_stages_side_by_side_and_the_first_to_converge_goes_on(post_automatic):
+    problem, result, _ = post_automatic
+    settings = problem.settings
+    assert side_by_side(settings) and settings.obstacle_stages == 3
+    assert result.success, result.summary()
+    assert [s.label for s in result.stages] == [
+        f"{stage_label(0, 3)} {WAYS[0]}", f"{stage_label(0, 3)} {WAYS[1]}",
+        f"{stage_label(1, 3)}, from the plan {WAYS[0]}", f"{stage_label(1, 3)}, from the plan {WAYS[1]}",
+        stage_label(2, 3)]
+    first, second, *pair, last = result.stages
+    assert first.status == second.status == last.status == CONVERGED_ON_GRID
+    assert sorted(s.status for s in pair) == [CONVERGED_ON_GRID, DROPPED]
+    # each of the pair is the run it would be alone, from the plan it started from: stage 0 by
+    # multiple and by single shooting from lambda0, then stage 1 from each of their plans
+    zero = [alone(stage_problem(problem, 0), settings),
+            alone(stage_problem(problem, 0), settings, segments=1, automatic=True)]
+    for report, plan in zip((first, second), zero):
+        assert plan.status is Status.UNVERIFIED
+        np.testing.assert_array_equal(report.error_norms, plan.error_norms)
+    assert not np.array_equal(zero[0].lam, zero[1].lam)
+    winner = next(k for k, s in enumerate(pair) if s.status == CONVERGED_ON_GRID)
+    loser = 1 - winner
+
+    def stage_one(k, **changes):
+        return alone(stage_problem(problem, 1), zero[k].problem.settings.replace(segments=1, automatic=True),
+                     zero[k], **changes)
+
+    won = stage_one(winner)
+    assert won.status is Status.UNVERIFIED
+    np.testing.assert_array_equal(pair[winner].error_norms, won.error_norms)
+    # the other, alone, has not converged in as many steps, and took the same ones until dropped
+    lost = stage_one(loser, max_iterations=won.iterations)
+    assert lost.status is Status.MAX_ITERATIONS
+    dropped = pair[loser]
+    assert dropped.iterations == won.iterations - (loser == 1)  # (branch 1 steps first each turn)
+    np.testing.assert_array_equal(dropped.error_norms, lost.error_norms[:dropped.iterations + 1])
+    # the stage after them starts from the winner's plan
+    after = alone(stage_problem(problem, 2), won.problem.settings.replace(segments=1, automatic=True), won)
+    np.testing.assert_array_equal(last.error_norms, after.error_norms)
+    assert result.all_iterations == result.iterations + sum(s.iterations for s in result.stages)
+
+
+def test_the_reports_of_two_plans_side_by_side_count_the_steps_of_both(post_automatic):
+    _, result, reports = post_automatic
+    numbers = [it.iteration for it in reports]
+    assert numbers == sorted(numbers) and numbers[-1] == result.all_iterations
+    first, second, *pair, _ = result.stages
+    by_stage = {k: [it.branch for it in reports if it.stage == k] for k in range(4)}
+    # stage 0: plan 1's reports, then plan 2's; stage 1: the two in turn; then one plan
+    assert by_stage[0] == [1] * (first.iterations + 1) + [2] * (second.iterations + 1)
+    assert sorted(set(by_stage[1])) == [1, 2] and by_stage[1][:2] == [1, 2]
+    assert len(by_stage[1]) == sum(s.iterations + 1 for s in pair)
+    assert set(by_stage[2]) == set(by_stage[3]) == {0}
+    taken = [it.iteration for it in reports if it.stage == 1 and it.step > 0]
+    assert taken == list(range(taken[0], taken[0] + len(taken)))  # one number per step, of either plan
+    from uaplan.cli import Progress
+
+    class Stream:
+        text = ""
+
+        def write(self, text):
+            self.text += text
+
+        def flush(self):
+            pass
+
+    stream = Stream()
+    progress = Progress(stream, stages=3)
+    for it in reports:
+        progress(it)
+    lines = stream.text.splitlines()
+    notes = [line for line in lines if line.startswith("obstacle growth")]
+    assert notes[:3] == [
+        "obstacle growth: plan 1 without the obstacles, by multiple shooting (stage 1 starts from each plan, "
+        "step for step: the first to converge goes on)",
+        "obstacle growth: plan 2 without the obstacles, by single shooting",
+        "obstacle growth: stage 1 of 3, around the obstacles at 1/3 size, from plans 1 and 2 in turn"]
+    assert sum(line.startswith("plan 1  iter") for line in lines) == first.iterations + 1 + pair[0].iterations + 1
+    assert sum(line.startswith("plan 2  iter") for line in lines) == second.iterations + 1 + pair[1].iterations + 1
+    summary = result.summary()
+    assert "obstacles grown in 3 stages before this plan: " in summary
+    assert f"{pair[1].label if pair[1].status == DROPPED else pair[0].label} dropped after" in summary
+
+
+def test_a_result_file_keeps_the_plan_dropped_beside_the_other(post_automatic, tmp_path):
+    _, result, _ = post_automatic
+    path = tmp_path / "r.npz"
+    result.save(str(path))
+    loaded = uaplan.load_result(str(path))
+    assert [(s.label, s.status, s.iterations) for s in loaded.stages] == \
+        [(s.label, s.status, s.iterations) for s in result.stages]
+    for a, b in zip(loaded.stages, result.stages):
+        np.testing.assert_array_equal(a.error_norms, b.error_norms)
+
+
+def test_a_callback_that_stops_the_plans_side_by_side_gets_the_task_s_own_stopped_result():
+    problem = task_from_mapping(unpinned(read_yaml(POST)), os.path.dirname(POST)).problem
+    result = uaplan.plan(problem, callback=lambda it: it.stage == 1 and it.branch == 2 and it.step > 0)
+    assert result.status is Status.STOPPED
+    assert result.problem.fingerprint() == problem.fingerprint()
+    assert [s.status for s in result.stages][:2] == [CONVERGED_ON_GRID, CONVERGED_ON_GRID]
+    assert "stopped" in [s.status for s in result.stages[2:]]
+
+
+def test_a_task_that_names_its_discretization_plans_one_plan(tmp_path, capsys):
+    """Side by side is uaplan's own choice: a task that names segments gets the one plan it names."""
+    pinned = task_from_mapping(read_yaml(GAP) | {"solver": {"grow_obstacles": 4, "segments": 4}},
+                               os.path.dirname(GAP)).problem
+    assert not pinned.settings.automatic and not side_by_side(pinned.settings)
+    data = unpinned(read_yaml(POST))
+    data["robot"]["urdf"] = os.path.join(URDF, "rr.urdf")
+    path = tmp_path / "post.yaml"
+    path.write_text(yaml.safe_dump(data))
+    assert main(["check", str(path)]) == 0
+    assert ("two plans without them, by multiple and by single shooting, start stage 1 side by side, and the first "
+            "there to converge goes on") in capsys.readouterr().out
+    assert main(["check", GAP]) == 0
+    assert "side by side" not in capsys.readouterr().out

@@ -217,16 +217,26 @@ class Progress:
         self._phase: str | None = None
         self._attempt, self._refinement = 1, 0
         self._steps: int | None = None  # the grid of the last report
+        self._branch = 0  # which of two plans side by side the last report was from
 
     def __call__(self, it: Iteration) -> None:
         if it.attempt != self._attempt:
             self._note(f"initial guess {it.attempt} of {self.restarts} (the previous one gave no verified plan)")
             self._attempt, self._refinement, self._phase, self._stage = it.attempt, 0, None, 0
-        if it.stage != self._stage:
+        if it.branch != self._branch and it.stage == 0:
+            from .obstacle_growth import WAYS
+
+            self._note(f"obstacle growth: plan {it.branch} without the obstacles, {WAYS[it.branch - 1]}"
+                       + (" (stage 1 starts from each plan, step for step: the first to converge goes on)"
+                          if it.branch == 1 else ""))
+            self._branch, self._phase, self._steps = it.branch, None, None
+        elif it.stage != self._stage:
             from .obstacle_growth import stage_label
 
-            self._note(f"obstacle growth: stage {it.stage} of {self.stages}, {stage_label(it.stage, self.stages)}")
+            self._note(f"obstacle growth: stage {it.stage} of {self.stages}, {stage_label(it.stage, self.stages)}"
+                       + (", from plans 1 and 2 in turn" if it.branch else ""))
             self._stage, self._refinement, self._phase, self._steps = it.stage, it.refinement, None, None
+            self._branch = it.branch
         elif it.refinement != self._refinement:
             self._note(f"the plan missed the dense re-simulation: grid refined to {it.steps} steps")
             self._refinement = it.refinement
@@ -238,7 +248,7 @@ class Progress:
             self._note("a plan is found: the objective now descends among the plans")
         self._phase, self._steps = it.phase, it.steps
         margin = "" if math.isinf(it.bound_margin) else f"  margin {it.bound_margin:+.4f}"
-        line = (
+        line = ("" if not it.branch else f"plan {it.branch}  ") + (
             f"iter {it.iteration:4d}  |e| {it.error_norm:.3e}  end-point {it.end_point_error:.3e}  "
             f"penalty {it.penalty:.2e}{margin}  step {it.step:.3g}"
         )
@@ -344,11 +354,13 @@ def describe(task: Task) -> str:
                  f"max_iterations {s.max_iterations}, {problem.end_point_map().kernel} kernel"
                  + (f", up to {s.refinements} grid refinements" if s.refinements else ""))
     if s.obstacle_stages:
-        from .obstacle_growth import growing
+        from .obstacle_growth import growing, side_by_side
 
         if growing(problem):
             lines.append(f"obstacle growth: {s.obstacle_stages} stages, from the plan without the obstacles"
-                         + (" (automatic: no solver.grow_obstacles given)" if s.grow_obstacles is None else ""))
+                         + (" (automatic: no solver.grow_obstacles given)" if s.grow_obstacles is None else "")
+                         + ("; two plans without them, by multiple and by single shooting, start stage 1 side by "
+                            "side, and the first there to converge goes on" if side_by_side(s) else ""))
         elif s.grow_obstacles:  # (uaplan's own choice needs no word where there is nothing to grow)
             lines.append(f"obstacle growth: {s.grow_obstacles} stages asked for, but no clearance bound has "
                          "obstacles to grow")

@@ -34,7 +34,9 @@ the shipped examples (benchmarks/README.md, "Fast by default"):
   and on 80, but not on 60 or 120; with the automatic grid and no growth it crept for 209
   iterations (261 s); with 2-6 stages it takes 48, 25, 29, 33 and 35 iterations in all (16, 6.0,
   5.5, 6.4, 7.7 s); the ur5 among a table and a crate 16, 17 and 21 with 2-4 stages (3.9, 3.8,
-  5.1 s; 4.7 s without).
+  5.1 s; 4.7 s without).  The stages start from two plans without the obstacles, by multiple
+  and by single shooting, side by side until one has converged around the obstacles' first size
+  (:mod:`uaplan.obstacle_growth`, "Two plans side by side").
 
 A task that names any discretization key gets exactly what it names, with the ``PINNED``
 defaults for the rest: ``steps: 1000`` is 1000 rk4 steps of single shooting, never checked, and

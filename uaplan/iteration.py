@@ -31,6 +31,9 @@ class Iteration(NamedTuple):
         horizon: The horizon T of this iterate [s] (a free horizon's changes).
         stage: The obstacle-growth stage (``solver.grow_obstacles``, :mod:`uaplan.obstacle_growth`):
             0 without the obstacles, N at their full size; 0 where the obstacles do not grow.
+        branch: Which of two plans planned side by side (:mod:`uaplan.obstacle_growth`: on
+            automatic settings, the plans without the obstacles by multiple and by single
+            shooting, and the first stage around them from each): 1 or 2; 0 elsewhere.
 
     The callback that receives it can end the run: returning True or raising ``StopIteration``
     stops the planner with status ``STOPPED`` (the result holds the last iterate, re-simulated).
@@ -52,3 +55,4 @@ class Iteration(NamedTuple):
     optimality: float = math.nan
     horizon: float = math.nan
     stage: int = 0
+    branch: int = 0

@@ -29,23 +29,50 @@ away.  Each continues on the grid the last one finished on.  A stage that fails 
 one the last plan that did not fail (lambda0 before any).  The result is the last stage's, the
 task's own; it lists the stages before it (``PlanResult.stages``), and its ``total_iterations``
 count theirs.
+
+**Two plans side by side** (uaplan's own settings only: :func:`side_by_side`).  Which plan
+without the obstacles bends most easily around them cannot be told from the plans: multiple
+shooting and single shooting from lambda0 reach different ones, and the stages from each take
+very different courses.  On the shipped examples planned without their discretization keys,
+stage 1 from the plan by multiple shooting against the one by single shooting took 14 against 7
+iterations (the three-link arm between the boxes: 70 iterations in all against 41), 6 against
+76 (the arm past a post: 24 against 85 in all), 0 against 5 (the ur5 by the table and the
+crate).  Picking one by what stage 1's penalty says at its start chose wrongly on two of them.
+So on automatic settings stage 0 is planned both ways (on the compiled kernel: a few
+milliseconds), and stage 1 runs from both plans in turn, one step of each, until one converges
+on its grid: that one goes on, the other is dropped (``DROPPED``; its steps are counted).  It
+costs at most twice the steps of the faster of the two, where the slower alone can take
+hundreds.  The three-link arm's tuned 60 steps happen to suit its stages (on 10 other pinned
+grids from 32 to 160 steps they took 1.1 to 97 times as long, on 200 more than 7 minutes); side
+by side, its automatic run takes 54 iterations in all (7.9 s, against 14 s for the one plan by
+multiple shooting and 7.9 s tuned), the arm past a post 38 (5.9 s against 4.3 s), the ur5 24
+(4.0 s against 4.3 s; benchmarks/README.md).  Each run takes exactly the steps it would alone
+(:meth:`~uaplan.planner.ImbalancedJacobianPlanner.steps`).
+A task that names its discretization gets the one plan it names.
 """
 
 from __future__ import annotations
 
 from dataclasses import replace
-from typing import Callable
+from typing import Callable, NamedTuple
+
+import numpy as np
 
 from .constraints import Clearance
 from .iteration import Iteration
-from .planner import ImbalancedJacobianPlanner
-from .problem import Problem
+from .planner import ImbalancedJacobianPlanner, quiet_overflow
+from .problem import Problem, SolverSettings
 from .refinement import solve_refining
 from .result import PlanResult, StageReport, Status
 
 #: The status a stage before the last reports when it converged on its grid (it is not
 #: re-simulated: the last stage is).
 CONVERGED_ON_GRID = "converged on its grid"
+#: The status of the one of two plans side by side that the other's convergence left behind.
+DROPPED = "dropped"
+#: How each of two plans side by side began: stage 0 by the settings' multiple shooting, and by
+#: single shooting.
+WAYS = ("by multiple shooting", "by single shooting")
 
 
 def stage_label(stage: int, count: int) -> str:
@@ -83,20 +110,29 @@ def solve_growing(problem: Problem, callback: Callable[[Iteration], object] | No
     :func:`~uaplan.refinement.solve_refining`; a problem that does not grow is solved at once.
 
     ``callback`` receives every stage's iterations, numbered on from the last stage's and with
-    ``stage`` set; ``on_refine`` is passed to the last stage.  Where the callback stops an earlier
-    stage, the result is its plan re-simulated on the task itself, with status STOPPED."""
+    ``stage`` set (and ``branch`` for two plans side by side); ``on_refine`` is passed to the last
+    stage.  Where the callback stops an earlier stage, the result is its plan re-simulated on the
+    task itself, with status STOPPED."""
     if not growing(problem):
         return solve_refining(problem, callback, on_refine)
     count = problem.settings.obstacle_stages
     settings = problem.settings
     plan = None  # (lambda, T) of the last stage that did not fail
     offset, earlier = 0, []
-    for stage in range(count + 1):
+    first = 0  # the first stage planned alone
+    if side_by_side(settings):
+        outcome = _two_plans(problem, callback)
+        earlier.extend(outcome.reports)
+        offset += sum(report.iterations for report in outcome.reports)
+        if outcome.stopped is not None:
+            return replace(outcome.stopped, stages=tuple(earlier))
+        first, settings = outcome.next_stage, outcome.settings
+        plan = outcome.plan
+    for stage in range(first, count + 1):
         trial = replace(stage_problem(problem, stage), settings=settings)
         if plan is not None:
             trial = trial.starting_from(*plan)
-        numbered = None if callback is None else (
-            lambda it, k=offset, s=stage: callback(it._replace(iteration=it.iteration + k, stage=s)))
+        numbered = _numbered(callback, offset, stage)
         if stage == count:
             result = solve_refining(trial, numbered, on_refine)
             break
@@ -104,18 +140,132 @@ def solve_growing(problem: Problem, callback: Callable[[Iteration], object] | No
         # arm's 60 003 samples against two boxes costs 3.2 s, as much as its 5-13 iterations)
         result = ImbalancedJacobianPlanner(trial, numbered, resimulate=False).solve()
         offset += result.iterations
-        converged = result.status is Status.UNVERIFIED  # (converged, and not re-simulated)
-        earlier.append(StageReport(stage_label(stage, count), CONVERGED_ON_GRID if converged else result.status.value,
-                                   result.iterations, result.error_norms))
-        # the next stage starts next to a plan: single shooting, on the grid this one finished on
-        done = result.problem.settings if result.problem is not None else settings
-        settings = done.replace(segments=1, automatic=done.automatic)
+        earlier.append(_report(stage_label(stage, count), result))
+        settings = _next_settings(result, settings)
         if result.status is Status.STOPPED:
             result = _stopped(replace(problem, settings=settings).starting_from(result.lam, result.horizon))
             break
-        if converged:
+        if result.status is Status.UNVERIFIED:  # (converged, and not re-simulated)
             plan = (result.lam, result.horizon)
     return replace(result, stages=tuple(earlier))
+
+
+def side_by_side(settings) -> bool:
+    """Whether the stages start with two plans side by side: on automatic settings that begin
+    on multiple shooting, with at least one stepping stone around the obstacles (the module's
+    notes).  A task that names its discretization gets the one plan it names."""
+    return bool(settings.automatic) and settings.segments > 1 and settings.obstacle_stages >= 2
+
+
+class _Outcome(NamedTuple):
+    """Where the two plans side by side leave the stages."""
+
+    reports: list  # their stage reports
+    plan: tuple | None  # (lambda, T) the next stage starts from, None for lambda0
+    settings: SolverSettings  # the settings it continues on
+    next_stage: int  # the first stage after them
+    stopped: PlanResult | None  # the task's STOPPED result where the callback ended the run
+
+
+def _two_plans(problem: Problem, callback) -> _Outcome:
+    """Stage 0 by multiple and by single shooting, then stage 1 from each plan, step for step,
+    until one converges on its grid: it goes on, the other is dropped (the module's notes)."""
+    count = problem.settings.obstacle_stages
+    ways = (problem.settings, problem.settings.replace(segments=1, automatic=True))
+    reports, offset, plans = [], 0, []
+    for branch, settings in enumerate(ways, start=1):
+        trial = replace(stage_problem(problem, 0), settings=settings)
+        result = ImbalancedJacobianPlanner(trial, _numbered(callback, offset, 0, branch), resimulate=False).solve()
+        offset += result.iterations
+        reports.append(_report(f"{stage_label(0, count)} {WAYS[branch - 1]}", result))
+        after = _next_settings(result, settings)
+        if result.status is Status.STOPPED:
+            return _Outcome(reports, None, after, 1, _stopped(replace(problem, settings=after).starting_from(
+                result.lam, result.horizon)))
+        if result.status is Status.UNVERIFIED:
+            plans.append((branch, (result.lam, result.horizon), after))
+    if len(plans) < 2:  # one plan (or none) to start from: the stages go on from it alone
+        branch, plan, after = plans[0] if plans else (1, None, _next_settings(None, ways[0].replace(segments=1)))
+        return _Outcome(reports, plan, after, 1, None)
+    steps_taken = [0, 0]
+    planners = [ImbalancedJacobianPlanner(
+        replace(stage_problem(problem, 1), settings=after).starting_from(*plan),
+        _numbered(callback, offset, 1, branch, steps_taken), resimulate=False) for branch, plan, after in plans]
+    endings = _step_for_step(planners)
+    results = {k: planner.finish(ending) for k, (planner, ending) in enumerate(zip(planners, endings))
+               if ending is not None}
+    winner = next((k for k in results if results[k].status in (Status.UNVERIFIED, Status.STOPPED)), None)
+    for k, planner in enumerate(planners):
+        label = f"{stage_label(1, count)}, from the plan {WAYS[k]}"
+        if k in results:
+            reports.append(_report(label, results[k]))
+        else:  # dropped where the other converged
+            norms = np.array([norm for norm, _, _ in planner.history], dtype=float)
+            reports.append(StageReport(label, DROPPED, sum(1 for _, step, _ in planner.history if step > 0), norms))
+    if winner is None:  # neither converged: the stages go on from the first plan without the obstacles
+        _, plan, after = plans[0]
+        return _Outcome(reports, plan, after, 2, None)
+    result = results[winner]
+    after = _next_settings(result, planners[winner].problem.settings)
+    if result.status is Status.STOPPED:
+        return _Outcome(reports, None, after, 2, _stopped(replace(problem, settings=after).starting_from(
+            result.lam, result.horizon)))
+    return _Outcome(reports, (result.lam, result.horizon), after, 2, None)
+
+
+def _step_for_step(planners: list) -> list:
+    """Run the planners' iterations in turn, one step each, until one ends converged (or
+    stopped by the callback): the :class:`~uaplan.planner.Ending` of each run that ended, None
+    for a run dropped before its end.  A run that fails leaves the other to go on alone."""
+    runs = [planner.steps() for planner in planners]
+    endings: list = [None] * len(runs)
+    live = list(range(len(runs)))
+    with quiet_overflow():
+        while live:
+            for k in list(live):
+                try:
+                    next(runs[k])
+                except StopIteration as done:
+                    endings[k] = done.value
+                    live.remove(k)
+                    if done.value.status in (Status.CONVERGED, Status.STOPPED):
+                        for other in live:
+                            runs[other].close()
+                        live = []
+                        break
+    return endings
+
+
+def _numbered(callback, offset: int, stage: int, branch: int = 0, steps_taken: list | None = None):
+    """The callback for a stage's planner: its iterations numbered on from ``offset``, with
+    ``stage`` and ``branch`` set; two plans side by side share ``steps_taken`` (each one's steps
+    so far), so that their reports count the steps of both."""
+    if callback is None:
+        return None
+
+    def report(it: Iteration):
+        if steps_taken is None:
+            number = offset + it.iteration
+        else:
+            steps_taken[branch - 1] = it.iteration
+            number = offset + sum(steps_taken)
+        return callback(it._replace(iteration=number, stage=stage, branch=branch))
+
+    return report
+
+
+def _report(label: str, result: PlanResult) -> StageReport:
+    """A stepping stone's report."""
+    converged = result.status is Status.UNVERIFIED  # (converged, and not re-simulated)
+    return StageReport(label, CONVERGED_ON_GRID if converged else result.status.value, result.iterations,
+                       result.error_norms)
+
+
+def _next_settings(result: PlanResult | None, settings):
+    """The settings the stage after a stepping stone runs on: single shooting (it starts next to
+    a plan), on the grid the stone finished on."""
+    done = result.problem.settings if result is not None and result.problem is not None else settings
+    return done.replace(segments=1, automatic=done.automatic)
 
 
 def _stopped(problem: Problem) -> PlanResult:

@@ -249,6 +249,16 @@ class PlanResult:
                    goal_error=goal_error, problem=problem, cost=float(arrays["costs"][-1]) if len(error_norms) else
                    math.nan, optimality=float(optimality), **arrays)
 
+    def _stages_line(self) -> str:
+        """The obstacle-growth stages before this plan, in words (two plans side by side are one
+        stage each time)."""
+        from .obstacle_growth import DROPPED, WAYS
+
+        count = sum(1 for st in self.stages if not st.label.endswith(WAYS[1]))
+        return f"obstacles grown in {count} stages before this plan: " + ", ".join(
+            f"{st.label} dropped after {st.iterations} iterations, where the plan beside it converged first"
+            if st.status == DROPPED else f"{st.label} {st.status} in {st.iterations} iterations" for st in self.stages)
+
     def summary(self) -> str:
         """A few lines for a terminal: status, iterations, errors, bounds, time."""
         v = self.verification
@@ -264,9 +274,7 @@ class PlanResult:
             + (f", grid refined {self.refinements}x to {self.problem.settings.steps} steps"
                if self.refinements and self.problem is not None else ""),
             f"discretization: {self.discretization or 'n/a'}",
-            *([f"obstacles grown in {len(self.stages)} stages before this plan: "
-               + ", ".join(f"{st.label} {st.status} in {st.iterations} iterations" for st in self.stages)]
-              if self.stages else []),
+            *([self._stages_line()] if self.stages else []),
             f"error norm (planner): {self.error_norms[-1]:.3e}" if self.error_norms.size else "error norm: n/a",
             f"terminal error (dense re-simulation): {v.terminal_error:.3e}",
         ]
