@@ -435,3 +435,21 @@ def test_a_task_that_names_its_discretization_plans_one_plan(tmp_path, capsys):
             "there to converge goes on") in capsys.readouterr().out
     assert main(["check", GAP]) == 0
     assert "side by side" not in capsys.readouterr().out
+
+
+def test_where_one_plan_without_the_obstacles_fails_the_stages_go_on_from_the_other():
+    """The arm past a post with 8 iterations a stage: its plan without the post converges by
+    multiple shooting (8 iterations) but not by single shooting (9 needed), so stage 1 starts
+    from the one plan, alone."""
+    data = unpinned(read_yaml(POST))
+    data["solver"]["max_iterations"] = 8
+    problem = task_from_mapping(data, os.path.dirname(POST)).problem
+    result = uaplan.plan(problem)
+    labels = [s.label for s in result.stages]
+    assert labels == [f"{stage_label(0, 3)} {WAYS[0]}", f"{stage_label(0, 3)} {WAYS[1]}", stage_label(1, 3),
+                      stage_label(2, 3)]
+    assert [s.status for s in result.stages[:2]] == [CONVERGED_ON_GRID, Status.MAX_ITERATIONS.value]
+    plan = alone(stage_problem(problem, 0), problem.settings)
+    start = alone(stage_problem(problem, 1), plan.problem.settings.replace(segments=1, automatic=True), plan)
+    np.testing.assert_array_equal(result.stages[2].error_norms, start.error_norms)
+    assert result.success, result.summary()

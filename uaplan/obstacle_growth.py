@@ -172,20 +172,21 @@ def _two_plans(problem: Problem, callback) -> _Outcome:
     until one converges on its grid: it goes on, the other is dropped (the module's notes)."""
     count = problem.settings.obstacle_stages
     ways = (problem.settings, problem.settings.replace(segments=1, automatic=True))
-    reports, offset, plans = [], 0, []
+    reports, offset, plans, afters = [], 0, [], []
     for branch, settings in enumerate(ways, start=1):
         trial = replace(stage_problem(problem, 0), settings=settings)
         result = ImbalancedJacobianPlanner(trial, _numbered(callback, offset, 0, branch), resimulate=False).solve()
         offset += result.iterations
         reports.append(_report(f"{stage_label(0, count)} {WAYS[branch - 1]}", result))
         after = _next_settings(result, settings)
+        afters.append(after)
         if result.status is Status.STOPPED:
             return _Outcome(reports, None, after, 1, _stopped(replace(problem, settings=after).starting_from(
                 result.lam, result.horizon)))
         if result.status is Status.UNVERIFIED:
             plans.append((branch, (result.lam, result.horizon), after))
     if len(plans) < 2:  # one plan (or none) to start from: the stages go on from it alone
-        branch, plan, after = plans[0] if plans else (1, None, _next_settings(None, ways[0].replace(segments=1)))
+        _, plan, after = plans[0] if plans else (1, None, afters[0])  # (lambda0 on the first one's grid)
         return _Outcome(reports, plan, after, 1, None)
     steps_taken = [0, 0]
     planners = [ImbalancedJacobianPlanner(
