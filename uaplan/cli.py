@@ -223,6 +223,7 @@ class Progress:
         if it.attempt != self._attempt:
             self._note(f"initial guess {it.attempt} of {self.restarts} (the previous one gave no verified plan)")
             self._attempt, self._refinement, self._phase, self._stage = it.attempt, 0, None, 0
+            self._branch = 0
         if it.branch != self._branch and it.stage == 0:
             from .obstacle_growth import WAYS
 

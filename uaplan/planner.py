@@ -137,7 +137,7 @@ def quiet_overflow():
 
 
 def run(steps: Generator[None, None, T]) -> T:
-    """Drive a generator of :meth:`ImbalancedJacobianPlanner.iterations` or ``solving`` to its
+    """Drive a generator of :meth:`ImbalancedJacobianPlanner.iterations` or ``steps`` to its
     end: what it returns."""
     while True:
         try:
@@ -383,8 +383,8 @@ class ImbalancedJacobianPlanner:
 
     def steps(self) -> Generator[None, None, Ending]:
         """The run of :meth:`solve` up to its result: a generator that yields before every
-        single-shooting step (the multiple-shooting phase and the objective's run are one step
-        each) and returns the :class:`Ending` for :meth:`finish`.  Each resumption is the
+        single-shooting step (the multiple-shooting phase and the objective's run go on within
+        one resumption each) and returns the :class:`Ending` for :meth:`finish`.  Each resumption is the
         caller's to run inside :func:`quiet_overflow` (a ``with`` around a yield would leave
         numpy's error state to whichever generator resumes next)."""
         settings, problem = self.settings, self.problem
