@@ -4,6 +4,7 @@ which plans through the stages and keeps its clearance in the dense re-simulatio
 coal through a GeometryModel built here), where the plan without the boxes collides."""
 
 import copy
+import io
 import os
 
 import coal
@@ -156,6 +157,17 @@ def independent_least_distance(robot, urdf, obstacles, states):
     return least
 
 
+def progress_lines(reports, stages):
+    """What ``uaplan solve``'s progress prints for ``reports`` when piped."""
+    from uaplan.cli import Progress
+
+    stream = io.StringIO()
+    progress = Progress(stream, stages=stages)
+    for it in reports:
+        progress(it)
+    return stream.getvalue().splitlines()
+
+
 @pytest.fixture(scope="module")
 def gap_plan():
     task = load_task(GAP)
@@ -236,23 +248,10 @@ def test_the_summary_the_progress_and_the_result_file_name_the_stages(gap_plan, 
     lines = [line for line in captured["fig"].axes[0].get_lines() if line.get_marker() == "."]
     assert len(lines) == 5 and lines[-1].get_xdata()[0] == sum(s.error_norms.size - 1 for s in result.stages)
     np.testing.assert_array_equal(lines[-1].get_ydata(), result.error_norms)
-    from uaplan.cli import Progress
     from uaplan.iteration import Iteration
 
-    class Stream:
-        text = ""
-
-        def write(self, text):
-            self.text += text
-
-        def flush(self):
-            pass
-
-    stream = Stream()
-    progress = Progress(stream, stages=4)
-    for stage in (0, 0, 1, 1, 2):
-        progress(Iteration(1, 1.0, 1.0, 0.0, 1.0, 1, 0.1, stage=stage))
-    notes = [line for line in stream.text.splitlines() if line.startswith("obstacle growth")]
+    lines = progress_lines([Iteration(1, 1.0, 1.0, 0.0, 1.0, 1, 0.1, stage=stage) for stage in (0, 0, 1, 1, 2)], 4)
+    notes = [line for line in lines if line.startswith("obstacle growth")]
     assert notes == ["obstacle growth: stage 1 of 4, around the obstacles at 1/4 size",
                      "obstacle growth: stage 2 of 4, around the obstacles at 2/4 size"]
 
@@ -372,22 +371,7 @@ def test_the_reports_of_two_plans_side_by_side_count_the_steps_of_both(post_auto
     assert set(by_stage[2]) == set(by_stage[3]) == {0}
     taken = [it.iteration for it in reports if it.stage == 1 and it.step > 0]
     assert taken == list(range(taken[0], taken[0] + len(taken)))  # one number per step, of either plan
-    from uaplan.cli import Progress
-
-    class Stream:
-        text = ""
-
-        def write(self, text):
-            self.text += text
-
-        def flush(self):
-            pass
-
-    stream = Stream()
-    progress = Progress(stream, stages=3)
-    for it in reports:
-        progress(it)
-    lines = stream.text.splitlines()
+    lines = progress_lines(reports, 3)
     notes = [line for line in lines if line.startswith("obstacle growth")]
     assert notes[:3] == [
         "obstacle growth: plan 1 without the obstacles, by multiple shooting (stage 1 starts from each plan, "
