@@ -44,9 +44,10 @@ on its grid: that one goes on, the other is dropped (``DROPPED``; its steps are 
 costs at most twice the steps of the faster of the two, where the slower alone can take
 hundreds.  The three-link arm's tuned 60 steps happen to suit its stages (on 10 other pinned
 grids from 32 to 160 steps they took 1.1 to 97 times as long, on 200 more than 7 minutes); side
-by side, its automatic run takes 54 iterations in all (7.9 s, against 14 s for the one plan by
-multiple shooting and 7.9 s tuned), the arm past a post 38 (5.9 s against 4.3 s), the ur5 24
-(4.0 s against 4.3 s; benchmarks/README.md).  Each run takes exactly the steps it would alone
+by side, its automatic run takes 54 iterations in all against 70 for the one plan by multiple
+shooting, 0.91-0.98x of its tuned time in three runs where the one plan took 1.49-1.51x; the arm
+past a post 38 against 24 (0.75-0.86x, against 0.52x), the ur5 24 against 17 (0.23-0.24x, as
+before; benchmarks/README.md).  Each run takes exactly the steps it would alone
 (:meth:`~uaplan.planner.ImbalancedJacobianPlanner.steps`).
 A task that names its discretization gets the one plan it names.
 """
@@ -129,9 +130,7 @@ def solve_growing(problem: Problem, callback: Callable[[Iteration], object] | No
         first, settings = outcome.next_stage, outcome.settings
         plan = outcome.plan
     for stage in range(first, count + 1):
-        trial = replace(stage_problem(problem, stage), settings=settings)
-        if plan is not None:
-            trial = trial.starting_from(*plan)
+        trial = _trial(problem, stage, settings, plan)
         numbered = _numbered(callback, offset, stage)
         if stage == count:
             result = solve_refining(trial, numbered, on_refine)
@@ -143,7 +142,7 @@ def solve_growing(problem: Problem, callback: Callable[[Iteration], object] | No
         earlier.append(_report(stage_label(stage, count), result))
         settings = _next_settings(result, settings)
         if result.status is Status.STOPPED:
-            result = _stopped(replace(problem, settings=settings).starting_from(result.lam, result.horizon))
+            result = _stopped(problem, settings, result)
             break
         if result.status is Status.UNVERIFIED:  # (converged, and not re-simulated)
             plan = (result.lam, result.horizon)
@@ -174,15 +173,14 @@ def _two_plans(problem: Problem, callback) -> _Outcome:
     ways = (problem.settings, problem.settings.replace(segments=1, automatic=True))
     reports, offset, plans, afters = [], 0, [], []
     for branch, settings in enumerate(ways, start=1):
-        trial = replace(stage_problem(problem, 0), settings=settings)
+        trial = _trial(problem, 0, settings)
         result = ImbalancedJacobianPlanner(trial, _numbered(callback, offset, 0, branch), resimulate=False).solve()
         offset += result.iterations
         reports.append(_report(f"{stage_label(0, count)} {WAYS[branch - 1]}", result))
         after = _next_settings(result, settings)
         afters.append(after)
         if result.status is Status.STOPPED:
-            return _Outcome(reports, None, after, 1, _stopped(replace(problem, settings=after).starting_from(
-                result.lam, result.horizon)))
+            return _Outcome(reports, None, after, 1, _stopped(problem, after, result))
         if result.status is Status.UNVERIFIED:
             plans.append((branch, (result.lam, result.horizon), after))
     if len(plans) < 2:  # one plan (or none) to start from: the stages go on from it alone
@@ -190,7 +188,7 @@ def _two_plans(problem: Problem, callback) -> _Outcome:
         return _Outcome(reports, plan, after, 1, None)
     steps_taken = [0, 0]
     planners = [ImbalancedJacobianPlanner(
-        replace(stage_problem(problem, 1), settings=after).starting_from(*plan),
+        _trial(problem, 1, after, plan),
         _numbered(callback, offset, 1, branch, steps_taken), resimulate=False) for branch, plan, after in plans]
     endings = _step_for_step(planners)
     results = {k: planner.finish(ending) for k, (planner, ending) in enumerate(zip(planners, endings))
@@ -209,8 +207,7 @@ def _two_plans(problem: Problem, callback) -> _Outcome:
     result = results[winner]
     after = _next_settings(result, planners[winner].problem.settings)
     if result.status is Status.STOPPED:
-        return _Outcome(reports, None, after, 2, _stopped(replace(problem, settings=after).starting_from(
-            result.lam, result.horizon)))
+        return _Outcome(reports, None, after, 2, _stopped(problem, after, result))
     return _Outcome(reports, (result.lam, result.horizon), after, 2, None)
 
 
@@ -232,8 +229,7 @@ def _step_for_step(planners: list) -> list:
                     if done.value.status in (Status.CONVERGED, Status.STOPPED):
                         for other in live:
                             runs[other].close()
-                        live = []
-                        break
+                        return endings
     return endings
 
 
@@ -269,7 +265,15 @@ def _next_settings(result: PlanResult | None, settings):
     return done.replace(segments=1, automatic=done.automatic)
 
 
-def _stopped(problem: Problem) -> PlanResult:
-    """``problem``'s lambda0 re-simulated and verified, as a STOPPED result (the planner's own
-    ending where its callback stops it before the first step)."""
-    return ImbalancedJacobianPlanner(problem, lambda it: True).solve()
+def _trial(problem: Problem, stage: int, settings: SolverSettings, plan: tuple | None = None) -> Problem:
+    """Stage ``stage``'s problem on ``settings``, from ``plan`` = (lambda, T) (lambda0 for None)."""
+    trial = replace(stage_problem(problem, stage), settings=settings)
+    return trial if plan is None else trial.starting_from(*plan)
+
+
+def _stopped(problem: Problem, settings: SolverSettings, stopped: PlanResult) -> PlanResult:
+    """The plan of a stage the callback ``stopped``, re-simulated and verified on the task
+    ``problem`` itself (on ``settings``), as a STOPPED result (the planner's own ending where its
+    callback stops it before the first step)."""
+    task = replace(problem, settings=settings).starting_from(stopped.lam, stopped.horizon)
+    return ImbalancedJacobianPlanner(task, lambda it: True).solve()
