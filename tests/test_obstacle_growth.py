@@ -396,13 +396,21 @@ def test_a_result_file_keeps_the_plan_dropped_beside_the_other(post_automatic, t
         np.testing.assert_array_equal(a.error_norms, b.error_norms)
 
 
-def test_a_callback_that_stops_the_plans_side_by_side_gets_the_task_s_own_stopped_result():
+@pytest.mark.parametrize("stage", [0, 1])
+def test_a_callback_that_stops_the_plans_side_by_side_gets_the_task_s_own_stopped_result(stage):
+    """Stopped by the second plan's first step: without the obstacles, or around them at 1/3 size."""
     problem = task_from_mapping(unpinned(read_yaml(POST)), os.path.dirname(POST)).problem
-    result = uaplan.plan(problem, callback=lambda it: it.stage == 1 and it.branch == 2 and it.step > 0)
+    result = uaplan.plan(problem, callback=lambda it: it.stage == stage and it.branch == 2 and it.step > 0)
     assert result.status is Status.STOPPED
     assert result.problem.fingerprint() == problem.fingerprint()
-    assert [s.status for s in result.stages][:2] == [CONVERGED_ON_GRID, CONVERGED_ON_GRID]
-    assert "stopped" in [s.status for s in result.stages[2:]]
+    clearance = next(b for b in problem.bounds if isinstance(b, Clearance))
+    labels = [b.label for b in result.verification.bounds]
+    assert labels[-len(clearance.labels):] == list(clearance.labels)  # measured against the post at full size
+    statuses = [s.status for s in result.stages]
+    if stage == 0:
+        assert statuses == [CONVERGED_ON_GRID, "stopped"] and result.stages[1].iterations == 1
+    else:
+        assert statuses[:2] == [CONVERGED_ON_GRID, CONVERGED_ON_GRID] and "stopped" in statuses[2:]
 
 
 def test_a_task_that_names_its_discretization_plans_one_plan(tmp_path, capsys):
