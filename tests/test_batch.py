@@ -338,3 +338,55 @@ def test_the_same_sweep_on_a_dask_cluster_gives_the_same_statuses_and_lambdas(tw
             except subprocess.TimeoutExpired:
                 os.killpg(p.pid, signal.SIGKILL)
         log.close()
+
+
+def _script(tmp_path, text):
+    path = tmp_path / "script.py"
+    path.write_text(text)
+    return subprocess.run([sys.executable, str(path)], capture_output=True, text=True, timeout=300, cwd=tmp_path)
+
+
+def test_a_script_without_the_main_guard_raises_and_writes_nothing(tmp_path):
+    """The workers (spawned: each imports the main script again) run the script's top level; the
+    batch must not return a manifest of pending tasks as if it had run (issue #36, item 1)."""
+    out = tmp_path / "sweep"
+    run = _script(tmp_path, "import uaplan\n"
+                            f"table = uaplan.batch({SWEEP!r}, {str(out)!r}, workers=2, plot=False)\n"
+                            "print('returned', [r['status'] for r in table])\n")
+    assert run.returncode == 1 and "returned" not in run.stdout, (run.stdout, run.stderr)
+    last = run.stderr.strip().splitlines()[-1]
+    assert last.startswith("uaplan.errors.BatchError: ") and "if __name__ == \"__main__\":" in last, run.stderr
+    assert "nothing was written" in last
+    assert not out.exists()  # so the same call, guarded, runs again as it is
+    guarded = _script(tmp_path, "import uaplan\nif __name__ == '__main__':\n"
+                                f"    table = uaplan.batch({SWEEP!r}, {str(out)!r}, workers=2, plot=False)\n"
+                                "    print('planned', table.succeeded, len(table))\n")
+    assert guarded.returncode == 0 and "planned 12 12" in guarded.stdout, guarded.stderr
+
+
+def test_a_batch_whose_executor_fails_raises_with_the_manifest_so_far(tmp_path):
+    """Any executor: the first two tasks are planned, then every submission fails as a dead
+    worker's would; the error holds the manifest, and resume plans only the rest."""
+    from concurrent.futures import Future
+
+    from uaplan.errors import BatchError
+
+    class Dying(ThreadPoolExecutor):
+        submitted = 0
+
+        def submit(self, fn, *args):
+            Dying.submitted += 1
+            if Dying.submitted > 2:
+                future = Future()
+                future.set_exception(RuntimeError("worker lost"))
+                return future
+            return super().submit(fn, *args)
+
+    out = str(tmp_path / "dying")
+    with Dying(1) as executor, pytest.raises(BatchError) as caught:
+        uaplan.batch(SWEEP, out, executor=executor, plot=False)
+    table = caught.value.table
+    assert table is not None and table.done == 2 and table.pending == 10
+    assert "worker lost" in str(caught.value) and "resume" in str(caught.value)
+    again = uaplan.batch(SWEEP, out, workers=2, resume=True, plot=False)
+    assert again.succeeded == 12

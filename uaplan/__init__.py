@@ -39,6 +39,7 @@ _HOMES = {
     "TorqueEffort": "costs",
     "EndPointMap": "end_point_map",
     "Trajectory": "end_point_map",
+    "BatchError": "errors",
     "ControllabilityError": "errors",
     "ModelError": "errors",
     "OutputError": "errors",
@@ -121,7 +122,7 @@ if TYPE_CHECKING:  # what a type checker and an editor see
     from .control_system import ControlSystem  # noqa: F401
     from .costs import ControlEffort, Duration, RunningCost, StateSquared, TorqueEffort  # noqa: F401
     from .end_point_map import EndPointMap, Trajectory  # noqa: F401
-    from .errors import (ControllabilityError, ModelError, OutputError, ProblemError,  # noqa: F401
+    from .errors import (BatchError, ControllabilityError, ModelError, OutputError, ProblemError,  # noqa: F401
                          ResultFileError, TaskError, UaplanError)
     from .planner import ImbalancedJacobianPlanner, Iteration  # noqa: F401
     from .restarts import plan  # noqa: F401
@@ -149,6 +150,7 @@ if TYPE_CHECKING:  # what a type checker and an editor see
 
 __all__ = [
     "BSplineBasis",
+    "BatchError",
     "Bound",
     "Box",
     "Capsule",

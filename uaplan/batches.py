@@ -19,9 +19,17 @@ workers, on any executor, and after ``resume``.
 
 **Interruptions.** Nothing finished is lost: a result file and its manifest row are written as
 the task finishes.  Ctrl-C stops the workers; a worker that dies (killed, out of memory) ends the
-batch with the rest pending (:attr:`~uaplan.manifest.Table.interrupted` says so); ``resume=True``
-(``uaplan batch ... --resume``) plans only the tasks not done, after checking that each done
-task's result file is whole and is of its task.
+batch with the rest pending and raises :class:`~uaplan.errors.BatchError`, whose ``table`` is the
+manifest so far; ``resume=True`` (``uaplan batch ... --resume``) plans only the tasks not done,
+after checking that each done task's result file is whole and is of its task.
+
+**Scripts.** Local workers are started by Python's ``spawn`` method (a fresh interpreter each: no
+fork of a process holding Pinocchio, BLAS or meshcat threads), and each imports the main script
+again.  A script that calls :func:`batch` outside ``if __name__ == "__main__":`` would run the
+batch again in every worker; there :func:`batch` refuses to run (:func:`_in_worker_start`), the
+workers die before planning anything, and the main process raises a
+:class:`~uaplan.errors.BatchError` that says to add the guard - never a manifest of pending tasks
+returned as if the batch had run.
 """
 
 from __future__ import annotations
@@ -39,7 +47,8 @@ from contextlib import contextmanager
 from typing import Any, Callable, Mapping
 
 from . import limits
-from .errors import OutputError, ProblemError, ResultFileError, TaskError, UaplanError, shorten, shorten_text
+from .errors import (BatchError, OutputError, ProblemError, ResultFileError, TaskError, UaplanError, shorten,
+                     shorten_text)
 from .manifest import (CSV_NAME, ERROR, OUTCOME, PARQUET_NAME, PENDING, Table, parquet_available, pending,
                        read_csv, write_csv)
 from .outputs import check_output_directory, write_atomically, write_text_atomically
@@ -299,16 +308,23 @@ def batch(
         progress: Called with the manifest and the elapsed seconds after every task.
 
     Returns:
-        The manifest; tasks not planned (the batch was interrupted) have status ``pending`` and
-        :attr:`~uaplan.manifest.Table.interrupted` says why.
+        The manifest, every task planned (a task that failed is a row with its status).
 
     Raises:
         TaskError: The sweep or one of its tasks is invalid (nothing is written).
         OutputError: ``output`` cannot hold the batch (nothing is written).
         ProblemError: An argument is out of its range.
+        BatchError: The workers died or could not start; what finished is written, the rest is
+            pending (``error.table``), and ``resume=True`` plans only that.  A script whose
+            call is not under ``if __name__ == "__main__":`` gets this error, saying so; a new
+            batch whose workers died before any task finished removes what it wrote
+            (``error.table`` is None), so that the same call can run again.
     """
     from . import validation
 
+    if _in_worker_start():
+        raise BatchError(GUARD_HINT.format(what="uaplan.batch() was called again while a worker process of a batch "
+                                                "imported the main script"))
     if isinstance(sweep, (str, os.PathLike)):
         sweep = load_sweep(sweep)
     if not isinstance(sweep, Sweep):
@@ -350,6 +366,7 @@ def batch(
             raise OutputError("--output", os.fspath(output), f"cannot be resumed: {e.reason}") from None
         run.resume(rows, prints)
     else:
+        made = not os.path.isdir(directory)
         os.makedirs(directory, exist_ok=True)
         write_text_atomically(run.path(STATE_NAME), json.dumps(state, indent=1) + "\n")
     run.write_manifest()
@@ -374,7 +391,7 @@ def batch(
                                            initializer=_worker_start)
                 executor = pool
             if todo:
-                run.execute(executor, limit, progress)
+                run.execute(executor, limit, progress, local=pool is not None)
     except BaseException:
         if pool is not None:
             _stop_local(pool)
@@ -390,6 +407,13 @@ def batch(
         from .manifest import write_parquet
 
         write_parquet(run.path(PARQUET_NAME), run.table)
+    if run.table.interrupted is not None:
+        if not existing and run.table.done == 0 and run.never_started:
+            _remove_fresh(run, directory, made)  # a run that planned nothing leaves nothing to resume
+            raise BatchError(f"{run.table.interrupted}; nothing was written")
+        run.table.interrupted += (f"; the {run.table.pending} tasks not done are pending: "
+                                  "resume the batch to plan them")
+        raise BatchError(run.table.interrupted, run.table)
     if plot and run.table.done:
         from .plots import plot_sweep
 
@@ -417,6 +441,7 @@ class _Run:
         self.cursor = [0] * len(self.chains)  # the position of each chain's next task
         self.done: dict[int, dict] = {}  # task -> the lambda and horizon its successor starts from
         self._journal: "io.TextIOWrapper | None" = None
+        self.never_started = False  # this batch's own workers died before any task finished
         self._written = -math.inf
 
     def path(self, name: str) -> str:
@@ -487,14 +512,17 @@ class _Run:
         except FileNotFoundError:
             pass
 
-    def execute(self, executor, limit: int | None, progress) -> None:
+    def execute(self, executor, limit: int | None, progress, local: bool = False) -> None:
         """Plan every task left: at most ``limit`` in flight,
         the next submitted from the chain with the most tasks left, so that the chains end
         together; a failure of the executor (a worker died) stops new submissions and is
-        recorded in ``table.interrupted``."""
+        recorded in ``table.interrupted`` (``local``: the executor is this batch's own process
+        pool, whose workers import the main script)."""
         from concurrent.futures import FIRST_COMPLETED, wait
 
         started = time.perf_counter()
+        finished_here = 0
+        self.never_started = False
         # the chains whose next task may start, most tasks left first (a heap: a sweep of 10 000
         # one-task chains would cost 10^8 comparisons if each submission looked at them all)
         ready = [(-self.remaining(c), c) for c in self.chains_left()]
@@ -518,10 +546,10 @@ class _Run:
                         answer = future.result()
                     except Exception as e:  # the executor's failure, not the task's: a worker died
                         if self.table.interrupted is None:
-                            self.table.interrupted = (
-                                f"a worker failed ({type(e).__name__}: {shorten_text(str(e), 200) or 'killed'}); "
-                                "the tasks not done are pending: resume the batch to plan them")
+                            self.never_started = local and finished_here == 0
+                            self.table.interrupted = self.failure(e, local, finished_here)
                         continue
+                    finished_here += 1
                     self.record(answer)
                     if progress is not None:
                         progress(self.table, time.perf_counter() - started)
@@ -532,6 +560,44 @@ class _Run:
         finally:
             for future in inflight:
                 future.cancel()
+
+
+    def failure(self, error: BaseException, local: bool, finished: int) -> str:
+        """Why the batch stopped: the executor's error; when this batch's own workers died before
+        any task finished, most likely the main script's missing ``__main__`` guard."""
+        what = f"{type(error).__name__}: {shorten_text(str(error), 200) or 'killed'}"
+        if local and finished == 0:
+            return GUARD_HINT.format(what=f"the batch's worker processes died before finishing a task ({what})") + \
+                "; if that is not the cause, see the workers' messages above"
+        return f"a worker failed ({what})"
+
+
+#: Said when a batch's local workers could not start, with ``what`` happened.
+GUARD_HINT = ("{what}: in a script, call uaplan.batch() under 'if __name__ == \"__main__\":' - each local "
+              "worker process imports the main script again (Python's spawn start method)")
+
+
+def _remove_fresh(run: _Run, directory: str, made: bool) -> None:
+    """Undo a new batch that planned nothing: its state and manifest files (and its directory,
+    when this batch made it and nothing else is in it), so that the same call can run again."""
+    for name in (STATE_NAME, CSV_NAME, JOURNAL_NAME):
+        try:
+            os.unlink(run.path(name))
+        except FileNotFoundError:
+            pass
+    if made:
+        try:
+            os.rmdir(directory)
+        except OSError:  # something else is there now: leave it
+            pass
+
+
+def _in_worker_start() -> bool:
+    """Whether this process is a worker started by ``spawn`` that is still importing the main
+    script (multiprocessing's own test for a process started while importing the main module)."""
+    import multiprocessing
+
+    return bool(getattr(multiprocessing.current_process(), "_inheriting", False))
 
 
 def _journal_rows(path: str, count: int) -> list[tuple[int, dict[str, str]]]:

@@ -26,7 +26,7 @@ from typing import TYPE_CHECKING, NoReturn, Sequence
 
 from . import __version__
 from . import limits
-from .errors import ModelError, OutputError, ResultFileError, UaplanError, shorten
+from .errors import BatchError, ModelError, OutputError, ResultFileError, UaplanError, shorten
 from .outputs import check_output_directory, check_output_file, write_atomically
 
 if TYPE_CHECKING:
@@ -647,6 +647,11 @@ def batch_command(args: argparse.Namespace) -> int:
         table = batch(sweep, args.output, workers=args.workers, scheduler=args.scheduler, resume=args.resume,
                       restarts=args.restarts, seed=args.seed, parquet=args.parquet, plot=not args.no_plot,
                       progress=progress)
+    except BatchError as e:
+        if e.table is None:  # nothing was planned nor written
+            print(f"uaplan: {e}", file=sys.stderr)
+            return EXIT_FAILURE
+        table = e.table
     finally:
         if progress is not None:
             progress.close()

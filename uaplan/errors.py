@@ -9,6 +9,8 @@ line) can catch one type.  Non-convergence is *not* an exception: the planner re
 * :class:`TaskError` - a task file holds an invalid value; names the file, the key and the value.
 * :class:`ResultFileError` - a result file cannot be read or does not fit its task.
 * :class:`OutputError` - an output path that uaplan must not or cannot write.
+* :class:`BatchError` - a batch's workers died (or could not start): the tasks not done are
+  pending, and the manifest so far is the error's ``table``.
 
 Every message shows a value shortened by :func:`shorten` (a YAML alias bomb expands to
 gigabytes; its message stays a line).
@@ -168,3 +170,22 @@ class OutputError(UaplanError):
         self.path = path
         self.reason = reason
         super().__init__(f"{option} {shorten(path)}: {reason}")
+
+
+class BatchError(UaplanError):
+    """A batch stopped because its workers died or could not start (not because a task failed:
+    a task that fails is a row of the manifest).
+
+    What finished is written; the tasks not done are pending, and ``resume=True`` (``uaplan batch
+    ... --resume``) plans only them.
+
+    Attributes:
+        table: The manifest as far as it got (a :class:`~uaplan.manifest.Table`), or ``None`` when
+            the batch never started.
+        reason: What happened and what to do.
+    """
+
+    def __init__(self, reason: str, table: Any = None):
+        self.reason = reason
+        self.table = table
+        super().__init__(reason)
