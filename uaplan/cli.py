@@ -351,9 +351,13 @@ def describe(task: Task) -> str:
                  f"objective: minimize {objective.describe()} (optimality tolerance "
                  f"{problem.settings.optimality_tolerance:g})")
     s = problem.settings
-    lines.append(f"solver: gamma {s.gamma:g}, tolerance {s.tolerance:g}, beta {s.beta:g}, "
+    beta = f"beta {problem.beta:g}" + ("" if s.beta is not None else
+                                        " (automatic)" if problem.beta_note is None else " (from the bounds)")
+    lines.append(f"solver: gamma {s.gamma:g}, tolerance {s.tolerance:g}, {beta}, "
                  f"max_iterations {s.max_iterations}, {problem.end_point_map().kernel} kernel"
                  + (f", up to {s.refinements} grid refinements" if s.refinements else ""))
+    if problem.beta_note is not None:
+        lines.append(f"note: {problem.beta_note}")
     if s.obstacle_stages:
         from .obstacle_growth import growing, side_by_side
 

@@ -10,16 +10,85 @@ whose derivative is the logistic function sigmoid(beta y).  The gradient goes th
 both dx/dlambda and du/dlambda = P(t).  p never vanishes: inside a bound at distance d it is
 about exp(-beta d) / beta, so a motion that keeps the penalty integral below the tolerance stays
 some margin inside its bounds (about 0.05-0.1 for beta = 100).
+
+**Sharpness from the bounds.**  That margin, about ``ln(1 / (beta P*)) / beta`` for a second near
+a bound (P* the penalty target, docs/task_file.md "Margins"), is in the bound's own units: 0.1 at
+beta = 100 is nothing to a torque bound of 50 N m and more than the whole range of a finger's
+0.04 m.  Where the task gives no ``beta``, :func:`fitting_beta` takes the least beta >= 100 whose
+margin fits in :data:`MARGIN_SHARE` of the narrowest two-sided bound's width, so that a plan
+can run inside a narrow bound at all; a given beta whose margin does not fit is said in the
+summary (:func:`beta_note`).
 """
 
 from __future__ import annotations
 
+import math
 from typing import Sequence
 
 import numpy as np
 
+from . import limits
 from .constraints import SOURCES, Bound, Constraint
 from .errors import ProblemError
+
+
+#: The sharpness beta of p(x, beta) where the bounds ask for no more: the paper's.
+DEFAULT_BETA = 100.0
+#: An automatic beta keeps the penalty's margin within this share of the narrowest bound's width.
+MARGIN_SHARE = 0.25
+
+
+def margin(beta: float, target: float) -> float:
+    """The distance d from a bound at which a second spent there costs the penalty target:
+    exp(-beta d) / beta = target, so d = ln(1 / (beta target)) / beta (0 when beta target >= 1)."""
+    return max(0.0, math.log(1.0 / (beta * target))) / beta
+
+
+def narrowest(constraints: Sequence[Constraint]) -> tuple[str, float] | None:
+    """The label and width of the narrowest row with a lower and an upper limit, or None."""
+    best = None
+    for c in constraints:
+        lower, upper = c.limits
+        for label, lo, hi in zip(c.labels, lower, upper):
+            if np.isfinite(lo) and np.isfinite(hi) and (best is None or hi - lo < best[1]):
+                best = (label, float(hi - lo))
+    return best
+
+
+def fitting_beta(constraints: Sequence[Constraint], target: float) -> float:
+    """The least beta >= :data:`DEFAULT_BETA` (at most ``limits.BETA``) whose :func:`margin` fits in
+    :data:`MARGIN_SHARE` of the narrowest two-sided bound's width (the margin falls as beta grows)."""
+    row = narrowest(constraints)
+    if row is None or margin(DEFAULT_BETA, target) <= MARGIN_SHARE * row[1]:
+        return DEFAULT_BETA
+    room = MARGIN_SHARE * row[1]
+    low, high = DEFAULT_BETA, limits.BETA
+    if margin(high, target) > room:
+        return high
+    for _ in range(60):  # bisection on log(beta): the margin is monotone there
+        middle = math.sqrt(low * high)
+        low, high = (middle, high) if margin(middle, target) > room else (low, middle)
+    unit = 10.0 ** (math.floor(math.log10(high)) - 2)  # up to three digits, to read in the summary
+    return min(float(limits.BETA), math.ceil(high / unit) * unit)  # (rounded up: it still fits)
+
+
+def beta_note(constraints: Sequence[Constraint], beta: float, target: float, given: bool) -> str | None:
+    """A line for the summary: the beta chosen from a narrow bound, or a given beta whose margin
+    does not fit in the narrowest bound; None where there is nothing to say."""
+    row = narrowest(constraints)
+    if row is None:
+        return None
+    label, width = row
+    if not given:
+        if beta <= DEFAULT_BETA:
+            return None
+        return (f"beta {beta:g}, chosen from the narrowest bound ({label}, width {width:.4g}): the penalty keeps "
+                f"about {margin(beta, target):.3g} from a bound, within {MARGIN_SHARE:g} of that width")
+    if margin(beta, target) <= MARGIN_SHARE * width:
+        return None
+    return (f"beta {beta:g} keeps about {margin(beta, target):.3g} from a bound, more than {MARGIN_SHARE:g} of the "
+            f"narrowest bound's width ({label}, {width:.4g}): a plan may not fit inside it; beta "
+            f"{fitting_beta(constraints, target):g} would (or leave beta out)")
 
 
 def smooth_plus(y: np.ndarray, beta: float) -> tuple[np.ndarray, np.ndarray]:

@@ -25,7 +25,7 @@ from .horizon import FreeHorizon
 from .integrators import INTEGRATORS
 from .kernel import KERNELS, compiled_available
 from .objective import Objective
-from .penalty import Penalty
+from .penalty import Penalty, beta_note, fitting_beta
 from .robot import Robot
 
 #: Where the regularizer sits among :attr:`Problem.costs` (the running costs the end-point map
@@ -44,7 +44,9 @@ class SolverSettings:
         tolerance: Convergence threshold on the norm of the extended error (12).
         max_iterations: Jacobian iterations before giving up.
         steps: Integration steps on [0, T].
-        beta: Sharpness of the smooth plus function p(x, beta) (10).
+        beta: Sharpness of the smooth plus function p(x, beta) (10); None (the default): the
+            least beta >= 100 whose margin fits the narrowest bound
+            (:func:`uaplan.penalty.fitting_beta`; the problem's ``beta``).
         regularization: Weight rho of the regularizer's integral x_reg (11) in the penalty row
             (the problem's ``regularizer``, by default r(x) = x^T x), relative to the penalty
             target (the row's extra state is x_pen + rho P* x_reg).
@@ -97,7 +99,7 @@ class SolverSettings:
     tolerance: float = 1e-6
     max_iterations: int = 1000
     steps: int = None  # type: ignore[assignment]  # (resolved in __post_init__, as the others below)
-    beta: float = 100.0
+    beta: float | None = None
     regularization: float = 1e-6
     max_step: float = 1.0
     penalty_target: float = 0.5
@@ -125,8 +127,10 @@ class SolverSettings:
                 object.__setattr__(self, key, defaults[key])
         object.__setattr__(self, "automatic", automatic)
         tiny = validation.TINY  # the positive numbers: > 0
+        if self.beta is not None:
+            validation.number("beta", self.beta, tiny, limits.BETA)
         for name, low, high in (("gamma", tiny, limits.MAX_STEP), ("tolerance", *limits.TOLERANCE),
-                                ("beta", tiny, limits.BETA), ("regularization", tiny, limits.REGULARIZATION),
+                                ("regularization", tiny, limits.REGULARIZATION),
                                 ("max_step", tiny, limits.MAX_STEP), ("penalty_target", tiny, 1.0 - 1e-12),
                                 ("optimality_tolerance", *limits.OPTIMALITY_TOLERANCE)):
             validation.number(name, getattr(self, name), low, high)
@@ -330,7 +334,14 @@ class Problem:
         lam.setflags(write=False)
         self.initial = lam
         self.system = ControlSystem(self.robot)
-        self.penalty = Penalty(self.bounds, self.settings.beta, n, self.robot.m)
+        settings = self.settings
+        target = settings.penalty_target * settings.tolerance
+        given = settings.beta is not None
+        #: The sharpness of the penalty: the settings' beta, or one that fits the bounds.
+        self.beta = float(settings.beta) if given else fitting_beta(self.bounds, target)
+        #: What the summary says of beta (None: nothing to say).
+        self.beta_note = beta_note(self.bounds, self.beta, target, given)
+        self.penalty = Penalty(self.bounds, self.beta, n, self.robot.m)
         self.robot.check_inertia(self.start)
 
     def _check_inside(self, i: int, constraint: Constraint, goal_state: np.ndarray | None) -> None:

@@ -259,6 +259,16 @@ class PlanResult:
             f"{st.label} dropped after {st.iterations} iterations, where the plan beside it converged first"
             if st.status == DROPPED else f"{st.label} {st.status} in {st.iterations} iterations" for st in self.stages)
 
+    @property
+    def urdf_limits_left(self) -> list:
+        """The URDF's position, velocity and effort limits the plan leaves where the task does not
+        bound them (:mod:`uaplan.urdf_limits`); the summary warns about each."""
+        from .urdf_limits import exceeded
+
+        if self.problem is None or not self.verification.success:
+            return []
+        return exceeded(self.problem, self.verification.x, self.tau)
+
     def summary(self) -> str:
         """A few lines for a terminal: status, iterations, errors, bounds, time."""
         v = self.verification
@@ -288,6 +298,11 @@ class PlanResult:
                          f"{self.optimality:.2e}{start}")
         if not v.success:
             lines.append(f"re-simulation: {v.message}")
+        note = getattr(self.problem, "beta_note", None)
+        if note is not None:
+            lines.append(f"note: {note}")
+        for excess in self.urdf_limits_left:
+            lines.append(f"warning: {excess.describe()}")
         for b in v.bounds:
             state = "held" if b.held else f"VIOLATED by {b.violation:.3g}"
             lines.append(
