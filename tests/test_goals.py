@@ -122,3 +122,18 @@ def test_a_goal_on_another_robot_is_refused():
     with pytest.raises(ProblemError, match="defined on another robot") as info:
         Problem(rr_robot(), [0, 0, 0.5, 0], goal, FourierBasis(2, 1.0))
     assert info.value.argument == "goal"
+
+
+def test_check_refuses_a_point_no_posture_reaches(tmp_path, capsys):
+    """RR-bar's two 0.5 m links reach 1 m from the shoulder: a point 1.2 m away is out of reach
+    (issue #36, item 5), told by `uaplan check` before any iteration; 0.8 m is not."""
+    text = open(os.path.join(EXAMPLES, "rr_reach.yaml")).read()
+    assert "position: [0.0, 0.8, 0.0]" in text
+    far = tmp_path / "far.yaml"
+    far.write_text(text.replace("../urdf/rr.urdf", os.path.join(os.path.dirname(EXAMPLES), "urdf", "rr.urdf"))
+                   .replace("position: [0.0, 0.8, 0.0]", "position: [0.0, 1.2, 0.0]"))
+    assert main(["check", str(far)]) == 1
+    out = capsys.readouterr().out
+    assert "is out of reach" in out and "1.2 m from the chain's first joint" in out and "at most 1 m" in out
+    assert main(["check", os.path.join(EXAMPLES, "rr_reach.yaml")]) == 0
+    assert "out of reach" not in capsys.readouterr().out

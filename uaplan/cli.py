@@ -388,6 +388,14 @@ def check_command(args: argparse.Namespace) -> int:
     print(describe(task))
     print(f"kernel: {kernel()}")
     warn_once(sys.stderr)
+    reach = getattr(problem.target, "reach", None)
+    reached = reach(problem.start) if reach is not None else None
+    if reached is not None and reached[0] > reached[1] * (1 + 1e-9):
+        goal = problem.target
+        print(f"goal: the point of {goal.frame} at {goal.position.tolist()} is out of reach: on its axes "
+              f"({goal.axes}) it is {reached[0]:.4g} m from the chain's first joint, and the links reach at most "
+              f"{reached[1]:.4g} m in any posture")
+        return EXIT_FAILURE
     trajectory = problem.end_point_map()(np.asarray(problem.initial, float), jacobian=True)
     if not trajectory.finite:
         print("controllability: the motion for lambda0 is not finite; choose a smaller control.initial")

@@ -186,6 +186,33 @@ class FrameGoal(Goal):
             out[row, index] = 1.0
         return out
 
+    def reach(self, x: np.ndarray) -> tuple[float, float] | None:
+        """(how far the goal's point is from the chain's first joint on the goal's axes, the most
+        any posture reaches) for a chain of revolute and continuous joints, or None where another
+        joint (a prismatic one, say) moves the point: its reach is not fixed by the links.
+
+        Each joint's origin is fixed in its parent's link, so the distances between successive
+        origins along the chain to the frame, and from the last one to the point, do not change
+        with the angles: their sum bounds the point's distance from the first joint's origin."""
+        import pinocchio as pin
+
+        robot, model = self.robot, self.robot.model
+        q = robot.configuration(robot.split(np.asarray(x, float))[0])
+        pin.framesForwardKinematics(model, self._data, q)
+        chain, joint = [], model.frames[self.frame_id].parentJoint
+        while joint > 0:
+            chain.append(joint)
+            joint = model.parents[joint]
+        chain.reverse()
+        if not chain or not all(model.joints[j].shortname().startswith("JointModelR") for j in chain):
+            return None
+        origins = [np.array(self._data.oMi[j].translation) for j in chain]
+        point = np.array(self._data.oMf[self.frame_id].act(self.point))
+        reach = sum(float(np.linalg.norm(b - a)) for a, b in zip(origins, origins[1:]))
+        reach += float(np.linalg.norm(point - origins[-1]))
+        distance = float(np.linalg.norm((self.position - origins[0])[self._rows]))
+        return distance, reach
+
     def __repr__(self) -> str:
         return (f"FrameGoal({self.frame!r}, position={self.position.tolist()}, point={self.point.tolist()}, "
                 f"axes={self.axes!r}, rest={list(self.rest)})")
