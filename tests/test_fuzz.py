@@ -156,6 +156,18 @@ def test_mutated_obstacles(tmp_path_factory, capsys, path, value):
     solve_checked(tmp_path_factory, capsys, mutate(path, value, OBSTACLES))
 
 
+#: A three-link arm with its wrist locked (robot.locked): the lock's entries, and the joints it
+#: leaves, fuzzed through check and a 2-iteration solve.
+LOCKED = {**BASE, "robot": {"urdf": os.path.join(URDF, "rrr.urdf"), "passive": ["elbow"], "locked": {"wrist": 0.3}}}
+LOCKED_PATHS = [p for p in paths(LOCKED) if p[:2] in (("robot", "locked"), ("robot", "passive"))]
+
+
+@settings(max_examples=30, derandomize=True, deadline=None, suppress_health_check=list(HealthCheck))
+@given(path=st.sampled_from(LOCKED_PATHS), value=st.sampled_from(HOSTILE + ["wrist", "elbow", "shoulder", -1e3]))
+def test_mutated_locked_joints(tmp_path_factory, capsys, path, value):
+    solve_checked(tmp_path_factory, capsys, mutate(path, value, LOCKED))
+
+
 #: BASE without its discretization keys: the automatic grid (uaplan/discretization.py), whose
 #: checks may grow it within the two iterations, under every mutation of the rest.
 AUTOMATIC = {**BASE, "solver": {k: v for k, v in BASE["solver"].items() if k not in ("steps", "integrator")}}

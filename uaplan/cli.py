@@ -327,6 +327,11 @@ def describe(task: Task) -> str:
     for j in robot.joints:
         role = "passive" if j.passive else "active"
         lines.append(f"    {j.name:16s} {j.kind:10s} {role:8s} friction {robot.damping[j.idx_v]:g}")
+    for name, value in robot.locked.items():
+        lines.append(f"    {name:16s} locked at {value:g}")
+    for follower, leader in robot.mimic_joints.items():
+        lines.append(f"  note: {follower} mimics {leader} in the URDF; uaplan plans it as a joint of its own (the "
+                     f"kernels have no coupled joints): robot.locked: {{{follower}: VALUE}} holds it instead")
     lines.append(f"  gravity: {np.array2string(robot.gravity, precision=4)}")
     lines.append("  state x: " + ", ".join(f"x{i + 1} = {label}" for i, label in enumerate(robot.state_labels)))
     if problem.free_horizon is None:

@@ -73,8 +73,10 @@ class Identification:
         scale = {name: min(max(float(s) * robot.mass_scale.get(name, 1.0), low), high)
                  for name, s in zip(self.joints, self.mass_scale)}
         friction = {name: max(float(c), 0.0) for name, c in zip(self.joints, self.friction)}
-        return Robot(base, [j.name for j in robot.passive_joints], friction=friction, gravity=robot.gravity,
-                     source=robot.source, mass_scale=scale)
+        identified = Robot(base, [j.name for j in robot.passive_joints], friction=friction, gravity=robot.gravity,
+                           source=robot.source, mass_scale=scale)
+        identified.locked = dict(robot.locked)  # (base is the locked robot's reduced model already)
+        return identified
 
     def problem(self, problem, result=None):
         """The same task on the identified robot, started from ``result``'s plan when given (the

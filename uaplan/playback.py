@@ -39,14 +39,21 @@ def _viewer():
         return meshcat.Visualizer()
 
 
-def geometry_models(urdf: str):
+def geometry_models(urdf: str, model=None):
     """The collision and visual geometry of a URDF (Pinocchio's ``GeometryModel`` pair), every
     mesh found and readable, or ModelError naming what is missing.  The command line calls it
-    before planning, so that a missing mesh is refused before any file is written."""
+    before planning, so that a missing mesh is refused before any file is written.  ``model``:
+    the robot's Pinocchio model the geometry is placed on (by link name, so that a robot with
+    locked joints gets its links where the locks hold them); None: the URDF's own."""
     path = resolve_urdf(urdf)
     with captured_stderr() as printed:
         try:
-            _, collision_model, visual_model = pin.buildModelsFromUrdf(path, package_dirs=package_dirs())
+            if model is None:
+                _, collision_model, visual_model = pin.buildModelsFromUrdf(path, package_dirs=package_dirs())
+            else:
+                collision_model, visual_model = (
+                    pin.buildGeomFromUrdf(model, path, kind, package_dirs=package_dirs())
+                    for kind in (pin.GeometryType.COLLISION, pin.GeometryType.VISUAL))
         except Exception as e:
             detail = shorten_text("; ".join(printed[:2]) or str(e))
             raise ModelError(f"visual geometry of {shown_path(urdf)} could not be loaded: {detail}") from e
@@ -92,7 +99,7 @@ def _visualizers(problem: Problem, urdf: str, viewer):
     MeshcatVisualizer = _visualizer_class()  # noqa: N806
 
     robot = problem.robot
-    collision_model, visual_model = geometry_models(urdf)
+    collision_model, visual_model = geometry_models(urdf, robot.model)
     moving = MeshcatVisualizer(robot.model, collision_model, visual_model)
     moving.initViewer(viewer=viewer)
     moving.loadViewerModel(f"{SCENE}/robot")
@@ -225,7 +232,7 @@ def _tinted(problem: Problem, urdf: str, viewer, name: str, rgba):
     """Another copy of the robot under ``SCENE/name``, every visual in one colour."""
     MeshcatVisualizer = _visualizer_class()  # noqa: N806
 
-    collision_model, visual_model = geometry_models(urdf)
+    collision_model, visual_model = geometry_models(urdf, problem.robot.model)
     for geometry in visual_model.geometryObjects:
         geometry.meshColor = np.array(rgba, dtype=float)
         geometry.overrideMaterial = True

@@ -239,6 +239,8 @@ class Robot:
         ``xml``, :attr:`model`)."""
         self.source = source
         self._xml = xml
+        #: Joints of the URDF held at a value (:meth:`from_urdf`'s ``locked``), not in the model.
+        self.locked: dict[str, float] = {}
         names = list(tree.names)
         if len(names) < 2:
             raise ModelError(f"{shown_path(source)}: a robot needs at least two joints, found {names}")
@@ -386,16 +388,35 @@ class Robot:
         friction: Mapping[str, float] | None = None,
         gravity: npt.ArrayLike | None = None,
         mass_scale: Mapping[str, float] | None = None,
+        locked: Mapping[str, float] | None = None,
     ) -> "Robot":
-        """Load a URDF file (or ``example-robot-data:NAME``) with its passive joints."""
+        """Load a URDF file (or ``example-robot-data:NAME``) with its passive joints; ``locked``:
+        joints held at a value (made fixed joints there, :mod:`uaplan.locking`)."""
         if not isinstance(urdf, (str, os.PathLike)):
             raise ModelError.of("urdf", urdf, f"must be a URDF file path or {EXAMPLE_ROBOT_DATA_PREFIX}NAME")
         urdf = os.fspath(urdf)
         xml = read_urdf(urdf)
+        locked = dict(locked or {})
+        if locked:
+            from .locking import locked_xml
+
+            for name in passive if isinstance(passive, (list, tuple)) else [passive]:
+                if name in locked:
+                    raise ModelError.of(f"locked.{name}", locked[name], f"joint {name} is also passive: a locked "
+                                        "joint is neither passive nor actuated")
+            xml = locked_xml(xml, locked, urdf)
+        robot = cls._from_xml(urdf, xml, passive, friction, gravity, mass_scale)
+        robot.locked = locked
+        return robot
+
+    @classmethod
+    def _from_xml(cls, urdf: str, xml: str, passive, friction, gravity, mass_scale) -> "Robot":
         tree = _parsed(urdf, lambda: BodyTree.from_xml(xml))
         if tree is None:  # no compiled kernel: Pinocchio's Python parser
-            return cls(_python_model(urdf, xml), passive, friction=friction, gravity=gravity, source=urdf,
-                       mass_scale=mass_scale)
+            robot = cls(_python_model(urdf, xml), passive, friction=friction, gravity=gravity, source=urdf,
+                        mass_scale=mass_scale)
+            robot._xml = xml  # (what mimic_joints reads; the model is built)
+            return robot
         robot = cls.__new__(cls)
         robot._setup(tree, None, xml, passive, friction, gravity, urdf, mass_scale)
         return robot
@@ -409,6 +430,17 @@ class Robot:
             f"{shown_path(self.source)}: joint {shorten(name)} not in the model "
             f"(joints: {', '.join(j.name for j in self.joints)})"
         )
+
+    @property
+    def mimic_joints(self) -> dict[str, str]:
+        """The URDF's ``<mimic>`` joints in the model, each with the joint it mimics: planned as
+        joints of their own (:mod:`uaplan.locking`)."""
+        if self._xml is None:
+            return {}
+        from .locking import mimic_joints
+
+        names = set(self.joint_names)
+        return {f: leader for f, leader in mimic_joints(self._xml).items() if f in names}
 
     @property
     def joint_names(self) -> list[str]:

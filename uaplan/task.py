@@ -33,7 +33,7 @@ TOP_KEYS = ("robot", "horizon", "start", "goal", "obstacles", "bounds", "control
             "tracking")
 #: The keys of the ``tracking`` section (the feedback gains of uaplan track).
 TRACKING_KEYS = ("state", "control", "final", "rate", "input")
-ROBOT_KEYS = ("urdf", "passive", "friction", "gravity", "mass_scale")
+ROBOT_KEYS = ("urdf", "passive", "friction", "gravity", "mass_scale", "locked")
 FRAME_GOAL_KEYS = ("frame", "position", "point", "axes", "rest")
 BOUND_KEYS = ("joint", "quantity", "lower", "upper", "urdf_limit")
 #: The keys of a clearance bound (``bounds: - {distance: [link, obstacle], lower: 0.02}``).
@@ -319,6 +319,7 @@ def task_from_mapping(data: Any, base_dir: str = ".", path: str | None = None,
         raise TaskError("robot.passive", passive, "must be a list of joint names")
     friction = _joint_numbers(robot_spec, "friction", "coefficients")
     mass_scale = _joint_numbers(robot_spec, "mass_scale", "factors")
+    locked = _joint_numbers(robot_spec, "locked", "values [rad or m]")
     gravity = None
     if robot_spec.get("gravity") is not None:
         g = robot_spec["gravity"]
@@ -327,9 +328,9 @@ def task_from_mapping(data: Any, base_dir: str = ".", path: str | None = None,
         gravity = [parse_number(v, f"robot.gravity[{i}]") for i, v in enumerate(g)]
 
     if robots is None:
-        robot = _load_robot(urdf, passive, friction, gravity, mass_scale)
+        robot = _load_robot(urdf, passive, friction, gravity, mass_scale, locked)
     else:
-        robot = robots.get(urdf, passive, friction, gravity, mass_scale)
+        robot = robots.get(urdf, passive, friction, gravity, mass_scale, locked)
 
     horizon, free_horizon = _horizon(_required(data, "horizon", "horizon"))
 
@@ -458,7 +459,8 @@ def _problem_task_error(error: ProblemError, origins: list[int], passive: list[s
 
 
 def _joint_numbers(robot_spec: Mapping, key: str, what: str) -> dict[str, float] | None:
-    """``robot.friction`` or ``robot.mass_scale``: joint names to numbers (checked by Robot)."""
+    """``robot.friction``, ``robot.mass_scale`` or ``robot.locked``: joint names to numbers
+    (checked by Robot)."""
     if robot_spec.get(key) is None:
         return None
     spec = _mapping(robot_spec[key], f"robot.{key}")
@@ -480,16 +482,16 @@ class RobotCache:
         self.size = size
         self._robots: "OrderedDict[tuple, Robot]" = OrderedDict()
 
-    def get(self, urdf, passive, friction, gravity, mass_scale=None) -> Robot:
+    def get(self, urdf, passive, friction, gravity, mass_scale=None, locked=None) -> Robot:
         def frozen(numbers):
-            return None if numbers is None else tuple(sorted(numbers.items()))
+            return None if not numbers else tuple(sorted(numbers.items()))
 
         key = (urdf, tuple(passive), frozen(friction), None if gravity is None else tuple(gravity),
-               frozen(mass_scale))
+               frozen(mass_scale), frozen(locked))
         if key in self._robots:
             self._robots.move_to_end(key)
             return self._robots[key]
-        robot = _load_robot(urdf, passive, friction, gravity, mass_scale)
+        robot = _load_robot(urdf, passive, friction, gravity, mass_scale, locked)
         self._robots[key] = robot
         if len(self._robots) > self.size:
             self._robots.popitem(last=False)
@@ -499,9 +501,10 @@ class RobotCache:
         return len(self._robots)
 
 
-def _load_robot(urdf, passive, friction, gravity, mass_scale=None) -> Robot:
+def _load_robot(urdf, passive, friction, gravity, mass_scale=None, locked=None) -> Robot:
     try:
-        return Robot.from_urdf(urdf, passive, friction=friction, gravity=gravity, mass_scale=mass_scale)
+        return Robot.from_urdf(urdf, passive, friction=friction, gravity=gravity, mass_scale=mass_scale,
+                               locked=locked)
     except ModelError as e:  # (a URDF that does not parse names no argument: robot.urdf)
         raise _task_error(e, "robot", "robot.urdf", urdf) from e
 
