@@ -393,6 +393,8 @@ def check_command(args: argparse.Namespace) -> int:
     print(describe(task))
     print(f"kernel: {kernel()}")
     warn_once(sys.stderr)
+    from .planner import STIFF_GROWTH, STIFF_REFINEMENTS
+
     reach = getattr(problem.target, "reach", None)
     reached = reach(problem.start) if reach is not None else None
     if reached is not None and reached[0] > reached[1] * (1 + 1e-9):
@@ -401,10 +403,31 @@ def check_command(args: argparse.Namespace) -> int:
               f"({goal.axes}) it is {reached[0]:.4g} m from the chain's first joint, and the links reach at most "
               f"{reached[1]:.4g} m in any posture")
         return EXIT_FAILURE
-    trajectory = problem.end_point_map()(np.asarray(problem.initial, float), jacobian=True)
+
+    lam0 = np.asarray(problem.initial, float)
+    trajectory = problem.end_point_map()(lam0, jacobian=True)
+    grid = problem  # on an automatic grid refined as the planner would for a stiff model
+    for _ in range(STIFF_REFINEMENTS if problem.settings.automatic and not trajectory.finite else 0):
+        try:
+            grid = grid.with_settings(steps=math.ceil(STIFF_GROWTH * grid.settings.steps), automatic=True)
+        except UaplanError:
+            break
+        trajectory = grid.end_point_map()(lam0, jacobian=True)
+        if trajectory.finite:
+            print(f"note: lambda0's motion is not finite on {problem.settings.steps} steps but is on "
+                  f"{grid.settings.steps}: a stiff model (e.g. a damped joint of small inertia); the planner "
+                  "refines the grid so before it starts")
+            break
     if not trajectory.finite:
-        print("controllability: the motion for lambda0 is not finite; choose a smaller control.initial")
+        if problem.settings.automatic:
+            print(f"controllability: the motion for lambda0 is not finite, also on {grid.settings.steps} steps; "
+                  "choose a smaller control.initial")
+        else:
+            print(f"controllability: the motion for lambda0 is not finite on {problem.settings.steps} steps; a "
+                  "stiff model needs more solver.steps (or name no discretization key), else choose a smaller "
+                  "control.initial")
         return EXIT_FAILURE
+    problem = grid
     assert trajectory.jacobian is not None  # asked for
     J = problem.target.jacobian(trajectory.final_state) @ trajectory.jacobian  # the goal's rows
     rank, _ = gram_rank(J)

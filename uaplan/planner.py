@@ -84,6 +84,17 @@ ROW_ACTIVATION = 1e-2
 PROGRESS = 1e-3
 #: Singular values of J below this fraction of the largest are discarded.
 RCOND = 1e-13
+#: Single shooting stops as STALLED after this many iterations without lowering its best error
+#: by ``PROGRESS`` (multiple shooting hands over after ``handover.LIFTED_PATIENCE``): a run that
+#: stops making progress does not run on to ``max_iterations``.  Measured on the corpus
+#: (benchmarks/README.md, "The corpus"): the runs that converge never go 200 iterations without
+#: progress.
+SINGLE_PATIENCE = 200
+#: Where lambda0's motion is not finite on the automatic grid, the grid grows this many times ...
+STIFF_GROWTH = 4.0
+#: ... at most this many times (40 steps to 2560) before the run is declared diverged
+#: (:meth:`ImbalancedJacobianPlanner.finite_start`).
+STIFF_REFINEMENTS = 3
 
 T = TypeVar("T")
 
@@ -177,7 +188,7 @@ class ImbalancedJacobianPlanner:
         self._grid = GridCheck(self) if self.settings.automatic else None
         self._has_bounds = bool(problem.penalty)
         self._target = self.settings.penalty_target * self.settings.tolerance
-        self._search = StepSearch(self.error, self.settings.tolerance)
+        self._search = StepSearch(self.error, self.settings.tolerance, self._target)
         self._steps_taken = 0  # numbers the reports: iterations are steps taken
         #: (||e||, step factor, cost) per entry of the run so far (:meth:`steps`).
         self.history: list[tuple[float, float, float]] = []
@@ -231,6 +242,31 @@ class ImbalancedJacobianPlanner:
         if self.shooting_map is not None:
             self.shooting_map = self.map_for(problem, self.shooting_map.segments)
         return self.shooting_map if lifted else self.end_point_map
+
+    def finite_start(self, lam: np.ndarray, evaluation: ShootingEvaluation) -> ShootingEvaluation:
+        """lambda0's single-shooting evaluation on an automatic grid refined until its motion is
+        finite (``STIFF_GROWTH`` times the steps, at most ``STIFF_REFINEMENTS`` times), or the last
+        one tried.
+
+        A motion that is not finite on the coarse automatic grid need not be a lambda0 too large:
+        a stiff model - a damped passive joint of small inertia, whose velocity decays at
+        damping / inertia per second - makes the explicit scheme blow up on steps longer than a
+        few of those time constants while the motion itself is tame (an xArm7 with its damped
+        joint6 passive, on 40 steps).  A lambda0 that is too large stays not finite however fine
+        the grid; only then is the run declared diverged.  A pinned grid is the task's: not
+        refined."""
+        if self._grid is None:
+            return evaluation
+        shooting = self.end_point_map
+        for _ in range(STIFF_REFINEMENTS):
+            grown = self.refine_grid(shooting, (STIFF_GROWTH,) * len(shooting.pieces))
+            if grown is None:
+                break
+            shooting = grown
+            evaluation = shooting(lam, jacobian=True)
+            if evaluation.finite:
+                break
+        return evaluation
 
     @property
     def penalty_goal(self) -> float:
@@ -349,7 +385,7 @@ class ImbalancedJacobianPlanner:
             d = self.direction(J, e, z)
             rows = J.shape[0]
             current = norm if rows >= e.size else float(np.linalg.norm(e[:rows]))
-            found = self._search(shooting, z, d, step, current, best, rows)
+            found = self._search(shooting, z, d, step, current, best, rows, evaluation.penalty)
             if found is None:
                 return Status.STALLED, z, evaluation
             step.previous_norm = norm
@@ -396,6 +432,8 @@ class ImbalancedJacobianPlanner:
         stopped = False
         if phase is None:  # single shooting (the paper's), or from lambda0 where the lifted map failed
             evaluation, restart = self.end_point_map(lam, jacobian=True), False
+            if not evaluation.finite:
+                evaluation = self.finite_start(lam, evaluation)
             if evaluation.finite and evaluation.jacobian is not None:
                 check_gram_rank(problem, evaluation.jacobian, evaluation.final_state)
         else:
@@ -405,7 +443,7 @@ class ImbalancedJacobianPlanner:
         elif evaluation.finite:
             budget = settings.max_iterations - sum(1 for _, step, _ in history if step > 0)
             status, lam, evaluation = yield from self.iterations(self.end_point_map, lam, evaluation, history,
-                                                                 budget, restart)
+                                                                 budget, restart, patience=SINGLE_PATIENCE)
         else:
             status = Status.DIVERGED
         measure = math.nan

@@ -9,6 +9,7 @@ from typing import Any, Callable
 
 import numpy as np
 
+from . import limits
 from .discretization import piece_steps
 from .errors import ProblemError
 from .integrators import INTEGRATORS
@@ -21,6 +22,23 @@ from .result import PlanResult, Status
 REFINE_AIM = 0.1
 #: A refinement must at least halve the missed terminal error to be followed by another.
 REFINE_PROGRESS = 0.5
+#: A run held back by the penalty alone is continued with beta this many times sharper ...
+SHARPEN = 4.0
+#: ... at most this many times (100 -> 6400).
+SHARPENINGS = 3
+
+
+def held_by_the_penalty(result: PlanResult, problem: Problem) -> bool:
+    """Whether a run that did not converge was held back by the smooth penalty alone: every
+    bound holds in the dense re-simulation, yet the penalty (which never vanishes) is above its
+    target.  The penalty's margin, about ln(1 / (beta P*)) / beta per second near a bound, is
+    then wider than the room the goal leaves inside the bounds: a sharper beta shrinks it
+    (exponentially for a motion that stays where it is), so the goal's rows can move on."""
+    if result.status not in (Status.STALLED, Status.MAX_ITERATIONS) or not problem.bounds:
+        return False
+    v = result.verification
+    target = problem.settings.penalty_target * problem.settings.tolerance
+    return v.success and v.bounds_held and result.penalty > target
 
 
 def solve_refining(problem: Problem, callback: Callable[[Iteration], object] | None = None,
@@ -41,6 +59,24 @@ def solve_refining(problem: Problem, callback: Callable[[Iteration], object] | N
     """
     result = ImbalancedJacobianPlanner(problem, callback).solve()
     norms, steps, costs, elapsed, done = [result.error_norms], [result.step_sizes], [result.costs], result.elapsed, 0
+    sharpened = 0
+    while held_by_the_penalty(result, problem) and sharpened < SHARPENINGS and problem.beta < limits.BETA:
+        # on the grid the run refined to, by single shooting from where it stopped
+        settings = (result.problem or problem).settings
+        beta = min(limits.BETA, SHARPEN * problem.beta)
+        changes: dict[str, Any] = {"beta": beta}
+        if settings.automatic:
+            changes.update(segments=1, automatic=True)
+        problem = replace(problem, settings=settings.replace(**changes)).starting_from(result.lam, result.horizon)
+        sharpened += 1
+        offset = sum(int(np.count_nonzero(s)) for s in steps)
+        numbered: Callable[[Iteration], object] | None = None if callback is None else (
+            lambda it, k=offset: callback(it._replace(iteration=it.iteration + k, restart=it.restart or it.step == 0)))
+        result = ImbalancedJacobianPlanner(problem, numbered).solve()
+        norms.append(result.error_norms)
+        steps.append(result.step_sizes)
+        costs.append(result.costs)
+        elapsed += result.elapsed
     previous = math.inf
     while result.status is Status.UNVERIFIED and done < problem.settings.refinements:
         settings = problem.settings
@@ -65,7 +101,7 @@ def solve_refining(problem: Problem, callback: Callable[[Iteration], object] | N
         if on_refine is not None:
             on_refine(problem.settings.steps, result)
         offset = sum(int(np.count_nonzero(s)) for s in steps)  # reports count steps taken
-        numbered: Callable[[Iteration], object] | None = None if callback is None else (
+        numbered = None if callback is None else (
             lambda it, k=offset, r=done: callback(it._replace(iteration=it.iteration + k, refinement=r,
                                                               restart=it.restart or it.step == 0)))
         result = ImbalancedJacobianPlanner(problem, numbered).solve()
@@ -73,10 +109,10 @@ def solve_refining(problem: Problem, callback: Callable[[Iteration], object] | N
         steps.append(result.step_sizes)
         costs.append(result.costs)
         elapsed += result.elapsed
-    if not done:
+    if not done and not sharpened:
         return result
     history: dict[str, Any] = {name: np.concatenate(parts)
                                for name, parts in (("error_norms", norms), ("step_sizes", steps), ("costs", costs))}
     for array in history.values():
         array.setflags(write=False)
-    return replace(result, elapsed=elapsed, refinements=done, **history)
+    return replace(result, elapsed=elapsed, refinements=done, sharpened=sharpened, **history)

@@ -36,9 +36,11 @@ class Status(enum.Enum):
 MESSAGES = {
     Status.CONVERGED: "converged: the goal is reached and every bound holds in the dense re-simulation",
     Status.MAX_ITERATIONS: "not converged: the iteration limit was reached before the error fell below the tolerance",
-    Status.STALLED: "stalled: no step along the Jacobian direction reduces the error "
-    "(bounds too tight for the horizon and basis, or a singular configuration)",
-    Status.DIVERGED: "diverged: the simulated motion is not finite (the initial controls are too large?)",
+    Status.STALLED: "stalled: no step along the Jacobian direction lowers the error any more (the diagnosis "
+    "says what holds it)",
+    Status.DIVERGED: "diverged: the simulated motion is not finite (where uaplan chooses the grid, also on one 64 "
+    "times finer, so the initial controls are too large; on a pinned grid, the grid may also be too coarse for a "
+    "stiff model: more solver.steps)",
     Status.UNVERIFIED: "converged on the integration grid, but the dense re-simulation misses the goal or a bound, "
     "also on the refined grids (the re-simulation's message says why; a finer grid no longer helped, or the motion "
     "is beyond the re-simulation's budget)",
@@ -118,6 +120,8 @@ class PlanResult:
         attempts: Initial guesses tried to get this result (``plan(..., restarts=K)``).
         refinements: Times the grid was refined after a plan failed the dense re-simulation
             (the final grid is ``problem.settings.steps``).
+        sharpened: Times beta was sharpened (``refinement.SHARPEN``) after a run the penalty alone
+            held back (every bound held, the penalty above its target).
         goal_labels: A name per row of the goal's error k(x(T)) - y_d (the state's labels for a
             state goal; e.g. ``tip.x`` for a frame goal).
         goal_error: That error at the re-simulated end state.
@@ -148,6 +152,7 @@ class PlanResult:
     state_labels: tuple[str, ...]
     attempts: int = 1
     refinements: int = 0
+    sharpened: int = 0
     goal_labels: tuple[str, ...] = ()
     goal_error: np.ndarray = field(default_factory=lambda: np.zeros(0))
     problem: "Problem | None" = field(default=None, repr=False, compare=False)
@@ -260,6 +265,34 @@ class PlanResult:
             if st.status == DROPPED else f"{st.label} {st.status} in {st.iterations} iterations" for st in self.stages)
 
     @property
+    def diagnosis(self) -> str | None:
+        """What holds a plan that did not converge, in words: the goal rows it misses most, the
+        bounds it breaks or runs along, and what to try; None for a plan that succeeded (or was
+        stopped, or diverged)."""
+        if self.status not in (Status.STALLED, Status.MAX_ITERATIONS, Status.UNVERIFIED):
+            return None
+        parts = []
+        error = np.abs(np.asarray(self.goal_error, float))
+        if error.size and np.all(np.isfinite(error)) and error.max() > 0:
+            order = np.argsort(-error)[:2]
+            shown = ", ".join(f"{self.goal_labels[i]} by {error[i]:.3g}" for i in order if error[i] > 0.1 * error.max())
+            parts.append(f"the end misses the goal most in {shown} (|error| {np.linalg.norm(error):.3g})")
+        broken = [b for b in self.verification.bounds if not b.held]
+        near = [b for b in self.verification.bounds if b.held and b.margin < 0.02 * max(b.upper - b.lower, 1e-9)]
+        if broken:
+            worst = sorted(broken, key=lambda b: -b.violation)[:3]
+            parts.append("the motion breaks " + ", ".join(f"{b.label} by {b.violation:.3g}" for b in worst)
+                         + (f" ({len(broken)} bounds in all)" if len(broken) > 3 else ""))
+            tries = "a looser bound there, a longer horizon or more basis functions"
+        elif near:
+            parts.append("it runs along " + ", ".join(b.label for b in near[:3]))
+            tries = "a looser bound there, a longer horizon or more basis functions"
+        else:
+            parts.append("no bound holds it" if self.verification.bounds else "the task has no bounds")
+            tries = "another initial guess (uaplan solve --restarts 4), a longer horizon or more basis functions"
+        return "; ".join(parts) + f"; try {tries}"
+
+    @property
     def urdf_limits_left(self) -> list:
         """The URDF's position, velocity and effort limits the plan leaves where the task does not
         bound them (:mod:`uaplan.urdf_limits`); the summary warns about each."""
@@ -282,7 +315,9 @@ class PlanResult:
             f"status: {self.message}",
             work
             + (f", grid refined {self.refinements}x to {self.problem.settings.steps} steps"
-               if self.refinements and self.problem is not None else ""),
+               if self.refinements and self.problem is not None else "")
+            + (f", penalty sharpened {self.sharpened}x to beta {self.problem.beta:g} (the bounds held; the "
+               "penalty near them held the goal back)" if self.sharpened and self.problem is not None else ""),
             f"discretization: {self.discretization or 'n/a'}",
             *([self._stages_line()] if self.stages else []),
             f"error norm (planner): {self.error_norms[-1]:.3e}" if self.error_norms.size else "error norm: n/a",
@@ -298,6 +333,8 @@ class PlanResult:
                          f"{self.optimality:.2e}{start}")
         if not v.success:
             lines.append(f"re-simulation: {v.message}")
+        if self.diagnosis is not None:
+            lines.append(f"diagnosis: {self.diagnosis}")
         note = getattr(self.problem, "beta_note", None)
         if note is not None:
             lines.append(f"note: {note}")

@@ -20,6 +20,9 @@ MIN_STEP = 1e-6
 MONOTONE_REACH = 1.0 / 16.0
 #: An uphill step is taken only while its error stays below this multiple of the best so far.
 UPHILL_FACTOR = 2.0
+#: An uphill escape whose penalty exceeds this multiple of the larger of the current penalty
+#: and its target P* is refused: it has jumped far across a bound.
+PENALTY_JUMP = 1e3
 
 
 @dataclass
@@ -57,20 +60,30 @@ class StepSearch:
     Args:
         error: The extended error e of an evaluation (the planner's ``error``).
         tolerance: The convergence tolerance on ||e||.
+        penalty_goal: The penalty target P* (``inf``: no trial is refused for its penalty).
     """
 
-    def __init__(self, error: Callable[[Any], np.ndarray], tolerance: float):
+    def __init__(self, error: Callable[[Any], np.ndarray], tolerance: float, penalty_goal: float = math.inf):
         self.error = error
         self.tolerance = tolerance
+        self.penalty_goal = penalty_goal
 
-    def __call__(self, shooting, z, d, state: StepState, current: float, best: float, rows: int) -> Step | None:
-        """The step from z along d, or None when stalled.
+    def __call__(self, shooting, z, d, state: StepState, current: float, best: float, rows: int,
+                 penalty: float = 0.0) -> Step | None:
+        """The step from z along d, or None when stalled (``penalty``: x_pen(T) at z).
 
         A trial is judged on the rows of e that the direction was computed from (the first
         ``rows``; ``current`` is their norm at z): while the penalty row is left out of J (the
         bounds far), a trial is not refused for what the penalty says of it, so that a bound
         whose penalty is negligible does not constrain the step; the report and the
-        convergence test use the whole e.
+        convergence test use the whole e.  An uphill escape (a trial taken although it does not
+        lower the error, while it stays within ``UPHILL_FACTOR`` of the best) is refused when it
+        lands far across a bound - its penalty more than ``PENALTY_JUMP`` times the larger of the
+        current penalty and the target: taken, it leaves the iterate deep in violation, where the
+        run crawls (a pendubot swing-up of the corpus, 007, ran into its 120 s timeout without
+        this rule and plans in seconds with it).  A downhill trial is judged on the
+        direction's rows alone: refusing those too lost two corpus tasks whose first steps cross
+        a bound briefly on their way (022, 079 of benchmarks/README.md, "The corpus").
 
         Trials are integrated with the sensitivities only while the first trial tends to be
         taken (then the accepted trial already carries its Jacobian); while trials tend to fail,
@@ -93,7 +106,8 @@ class StepSearch:
                 if merit < current:
                     found = (trial, candidate, e, norm, True)
                     break
-                if fallback is None and merit <= UPHILL_FACTOR * best:
+                jumped = candidate.penalty > PENALTY_JUMP * max(penalty, self.penalty_goal)
+                if fallback is None and merit <= UPHILL_FACTOR * best and not jumped:
                     fallback = (trial, candidate, e, norm, False)
             trial *= 0.5
             if fallback is not None and trial < alpha * MONOTONE_REACH:
