@@ -354,10 +354,14 @@ def test_a_time_optimal_plan_on_its_acceleration_bound_gets_a_grid_that_sees_it(
     assert acceleration.held and acceleration.margin < 0.5  # it rides the bound
 
 
-def test_the_next_initial_guess_keeps_what_the_last_one_learned():
+def test_the_next_initial_guess_keeps_what_the_last_one_learned(monkeypatch):
     """rr_friction_restarts.yaml without its keys: the first guess hands multiple shooting over
     and stalls; the second starts on single shooting, as the pinned task does, and converges in
-    as many iterations."""
+    as many iterations.  (The plan without the bounds, tried before the random guesses, is left
+    out: on the automatic grid it plans the task as the second guess, pinned it does not.)"""
+    import uaplan.restarts
+
+    monkeypatch.setattr(uaplan.restarts, "EASIER_AFTER", ())
     pinned = plan(load_task(os.path.join(EXAMPLES, "rr_friction_restarts.yaml")).problem, restarts=4)
     result = plan(task_from_mapping(stripped("rr_friction_restarts.yaml"), base_dir=EXAMPLES).problem, restarts=4)
     assert result.success and result.attempts == pinned.attempts == 2

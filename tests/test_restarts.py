@@ -8,6 +8,8 @@ from conftest import DATA, EXAMPLES, URDF
 
 from uaplan import FourierBasis, ModelError, Problem, Robot, Status, load_task, plan
 from uaplan.cli import main
+from uaplan import verify
+from uaplan.iteration import UNBOUNDED, UNDAMPED
 from uaplan.restarts import initial_guesses
 
 
@@ -19,7 +21,7 @@ def tight_rr_friction():
 def test_restarts_find_a_plan_the_first_guess_misses():
     problem = tight_rr_friction()
     first = plan(problem)
-    assert not first.success and first.attempts == 1
+    assert not first.success and first.attempts == 2  # lambda0, then from the plan without the bounds
     seen = []
     with pytest.warns(DeprecationWarning, match="on_attempt"):  # the old hook works for one release
         result = plan(problem, restarts=4, seed=0, on_attempt=lambda k, r: seen.append((k, r.success)))
@@ -77,9 +79,13 @@ def test_restarts_on_the_command_line(tmp_path, capsys):
     assert main(["solve", os.path.join(EXAMPLES, "rr_friction_restarts.yaml"), "--restarts", "4",
                  "--output", str(out)]) == 0
     text = capsys.readouterr().out
-    assert "initial guess 2 of 4" in text and "initial guesses tried: 2" in text
+    # lambda0 stalls; then the plan without the bounds, from which the bounded task stalls too;
+    # then the first random guess (the same as before the second guess was the unbounded plan)
+    assert "initial guess 2: the first plan stalled, so the task without the bounds first" in text
+    assert "the plan of the task without the bounds converged: the task itself from it" in text
+    assert "initial guess 3 of 5" in text and "initial guesses tried: 3" in text
     with np.load(out) as data:
-        assert int(data["attempts"]) == 2 and bool(data["success"])
+        assert int(data["attempts"]) == 3 and bool(data["success"])
     with pytest.raises(SystemExit):
         main(["solve", os.path.join(EXAMPLES, "rr_friction_restarts.yaml"), "--restarts", "0"])
 
@@ -100,3 +106,49 @@ def test_one_callback_names_the_attempt_and_can_stop_the_run():
         assert stopped.status is Status.STOPPED and not stopped.success and stopped.iterations == 3
         assert stopped.attempts == 1 and "stopped: the callback" in stopped.message
         assert stopped.verification.t.size > 0  # the last iterate, re-simulated
+
+
+CORPUS = os.path.join(os.path.dirname(EXAMPLES), "benchmarks", "corpus", "tasks")
+
+
+def test_a_plan_that_stalls_against_its_bounds_goes_on_from_the_plan_without_them(monkeypatch):
+    """Corpus task 000 (RR-bar, a Legendre basis, the shoulder's torque bounded): from lambda0 the
+    iteration stalls with the torque bound broken; the task without its bounds converges, and
+    from that plan the bounded task converges too, verified by the dense re-simulation."""
+    import uaplan.restarts as restarts
+
+    problem = load_task(os.path.join(CORPUS, "000-rr-legendre-state.yaml")).problem
+    monkeypatch.setattr(restarts, "EASIER_AFTER", ())
+    alone = plan(problem)
+    assert alone.status is Status.STALLED and alone.attempts == 1
+    assert not alone.verification.bounds_held
+    monkeypatch.undo()
+    phases = []
+    result = plan(problem, callback=lambda it: phases.append((it.attempt, it.phase)))
+    assert result.success and result.attempts == 2
+    assert result.verification.bounds_held and result.verification.terminal_error < problem.settings.tolerance
+    assert any(k == 2 and phase.endswith("without the bounds") for k, phase in phases)
+    assert any(k == 2 and not phase.endswith("without the bounds") for k, phase in phases)
+    # the bounded run started from the unbounded plan, which reaches the goal without the bounds
+    (suffix, free), = restarts.easier_tasks(problem)  # (its passive joint has friction already)
+    assert suffix == UNBOUNDED and not free.bounds
+    lam = restarts.easier_plan(free)[0]
+    unbounded = verify(problem, lam)
+    assert unbounded.terminal_error < problem.settings.tolerance and not unbounded.bounds_held
+
+
+def test_the_frictionless_acrobot_swings_up_with_defaults_from_the_plan_of_a_damped_one():
+    """example-robot-data's double pendulum as an acrobot, no friction, no solver key (issue
+    #33): from lambda0 the iteration stalls; with its passive joint damped (0.05) it plans, and
+    the frictionless task from that plan converges, verified by the dense re-simulation; scipy's
+    DOP853 on the frictionless Python model agrees that the plan reaches the goal."""
+    import uaplan.restarts as restarts
+
+    problem = load_task(os.path.join(DATA, "acrobot_frictionless.yaml")).problem
+    assert float(problem.robot.damping.max()) == 0.0
+    (suffix, damped), = restarts.easier_tasks(problem)
+    assert suffix == UNDAMPED and float(damped.robot.damping[damped.robot.idx_b[0]]) == restarts.DAMPING
+    result = plan(problem)
+    assert result.success and result.attempts == 2
+    check = verify(problem, result.lam, method="scipy")
+    assert check.success and check.terminal_error < 1e-5

@@ -218,12 +218,25 @@ class Progress:
         self._attempt, self._refinement = 1, 0
         self._steps: int | None = None  # the grid of the last report
         self._branch = 0  # which of two plans side by side the last report was from
+        self._extra = 0  # the easier tasks tried as guesses so far (restarts.easier_tasks)
 
     def __call__(self, it: Iteration) -> None:
+        from .iteration import EASIER
+
+        easier = next((end for end in EASIER if it.phase.endswith(end)), None)
         if it.attempt != self._attempt:
-            self._note(f"initial guess {it.attempt} of {self.restarts} (the previous one gave no verified plan)")
+            if easier is not None:
+                self._extra += 1
+                self._note(f"initial guess {it.attempt}: the first plan stalled, so the task{easier.lstrip(',')} "
+                           "first, then the task itself from that plan")
+            else:
+                self._note(f"initial guess {it.attempt} of {self.restarts + self._extra} (the previous one gave no "
+                           "verified plan)")
             self._attempt, self._refinement, self._phase, self._stage = it.attempt, 0, None, 0
             self._branch = 0
+        elif self._phase is not None and easier is None and self._phase.endswith(EASIER):
+            self._note(f"the plan of the task{self._phase.split(',', 1)[1]} converged: the task itself from it")
+            self._phase, self._steps, self._refinement = None, None, 0
         if it.branch != self._branch and it.stage == 0:
             from .obstacle_growth import WAYS
 

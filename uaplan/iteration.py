@@ -5,6 +5,13 @@ from __future__ import annotations
 import math
 from typing import NamedTuple
 
+#: The ends of ``Iteration.phase`` in the plans of easier tasks, tried as initial guesses after a
+#: first plan that stalled (:func:`uaplan.restarts.easier_tasks`): the task without its bounds,
+#: and with its passive joints damped.
+UNBOUNDED = ", without the bounds"
+UNDAMPED = ", with the passive joints damped"
+EASIER = (UNBOUNDED, UNDAMPED)
+
 
 class Iteration(NamedTuple):
     """Progress report passed to the callback after lambda0 and after every iteration.
@@ -18,7 +25,8 @@ class Iteration(NamedTuple):
         trials: End-point evaluations the step search needed.
         bound_margin: Smallest distance to a bound on the integration grid (torques on 101 of its
             points; negative when violated; ``inf`` without bounds).
-        phase: ``"single shooting"`` or ``"multiple shooting"``.
+        phase: ``"single shooting"`` or ``"multiple shooting"`` (``"optimization"`` in the
+            objective's phase); ending in one of ``EASIER`` in the plan of an easier task.
         restart: True for the report of a new start (single shooting from lambda0 after
             multiple shooting gave up, or a refined grid); it takes no step, so ``iteration``
             repeats the count of steps taken before it.

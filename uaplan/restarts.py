@@ -2,6 +2,8 @@
 
 :func:`plan` is the entry point of the method: each initial guess is solved by the imbalanced
 Jacobian iteration (:mod:`uaplan.planner`) with grid refinement (:mod:`uaplan.refinement`).
+Where the plan from lambda0 stalls, the next guesses are the plans of easier tasks - without the
+bounds, with the passive joints damped (:func:`easier_tasks`) -, before any random one.
 """
 
 from __future__ import annotations
@@ -19,7 +21,7 @@ from .errors import ModelError, ProblemError
 from .iteration import Iteration
 from .problem import Problem
 from .obstacle_growth import solve_growing
-from .result import PlanResult, Status
+from .result import MESSAGES, PlanResult, Status
 
 
 def initial_guesses(problem: Problem, count: int, seed: int = 0) -> list[np.ndarray]:
@@ -49,6 +51,56 @@ def learned(settings, result: PlanResult):
         return settings.replace(segments=segments, automatic=True)
     pieces = finer.pieces if finer.pieces is None or segments == 1 or len(finer.pieces) == segments else None
     return settings.replace(steps=finer.steps, pieces=pieces, segments=segments, automatic=True)
+
+
+#: The statuses of a first plan after which easier tasks are planned first (:func:`easier_tasks`).
+EASIER_AFTER = (Status.STALLED, Status.MAX_ITERATIONS)
+#: The viscous friction [N m s/rad or N s/m] the easier task gives a passive joint that has less.
+DAMPING = 0.05
+
+
+def easier_tasks(problem: Problem) -> list[tuple[str, Problem]]:
+    """(phase suffix, task) of each easier version of ``problem`` whose plan the task itself is
+    started from, in the order tried, after the plan from lambda0 stalled.
+
+    Homotopies, each a smaller or smoother problem with the same goal, whose plan from lambda0
+    converges where the task's stalls, and from whose plan the task's own iteration begins at
+    (or near) the goal:
+
+    - without the bounds (and the objective: only the plan's lambda is used): on the corpus, most
+      first plans that stall break a bound where they stop (benchmarks/README.md, "The corpus");
+      from the unbounded plan only the bounds are left to meet;
+    - with every passive joint of less friction given ``DAMPING``: a frictionless passive joint's
+      end-point map is the most nonlinear (the frictionless acrobot swing-up stalls from lambda0;
+      with damping 0.05 it plans in 18 iterations, and the frictionless task from that plan in 44).
+    """
+    from .iteration import UNBOUNDED, UNDAMPED
+    from .robot import Robot
+
+    out = []
+    if problem.bounds:
+        out.append((UNBOUNDED, replace(problem, bounds=(), objective=None)))
+    robot = problem.robot
+    light = [j.name for j in robot.passive_joints if robot.damping[j.idx_v] < DAMPING]
+    if light:
+        damped = Robot(robot.model, [j.name for j in robot.passive_joints], friction={n: DAMPING for n in light},
+                       gravity=robot.gravity, source=robot.source)
+        damped.locked = dict(robot.locked)
+        out.append((UNDAMPED, replace(problem, robot=damped, objective=None, origin=None)))
+    return out
+
+
+def easier_plan(easier: Problem, callback: Callable[[Iteration], object] | None = None):
+    """(lambda, horizon, iterations, stopped) of the plan of an easier task, or None where that
+    plan does not converge (or its start is singular)."""
+    try:
+        result = solve_growing(easier, callback)
+    except ModelError:
+        return None
+    stopped = result.status is Status.STOPPED
+    if not (result.success or stopped):
+        return None
+    return np.asarray(result.lam, float), result.horizon, result.iterations + result.stage_iterations, stopped
 
 
 def plan(
@@ -90,12 +142,30 @@ def plan(
             warnings.warn(f"plan({name}=...) is deprecated and will be removed in the next release: the one "
                           "callback's Iteration record carries the attempt and the refinement", DeprecationWarning,
                           stacklevel=2)
-    guesses = initial_guesses(problem, restarts, seed)
+    guesses: list = initial_guesses(problem, restarts, seed)
     started = time.perf_counter()
-    results, iterations = [], 0
+    results: list[PlanResult] = []
+    iterations = 0
     settings = problem.settings
-    for attempt, guess in enumerate(guesses, start=1):
-        trial = problem if attempt == 1 else replace(problem, initial=guess, settings=settings)
+    attempt = 0
+    while guesses:
+        guess, attempt = guesses.pop(0), attempt + 1
+        if isinstance(guess, tuple):  # an easier task first, then the task from its plan
+            suffix, easier = guess
+            reports: Callable[[Iteration], object] | None = None if callback is None else (
+                lambda it, k=attempt, end=suffix: callback(it._replace(attempt=k, phase=it.phase + end)))
+            found = easier_plan(easier, reports)
+            if found is None:
+                continue
+            lam, horizon, spent, stopped = found
+            iterations += spent
+            if stopped:
+                return replace(results[-1], status=Status.STOPPED, message=MESSAGES[Status.STOPPED],
+                               attempts=attempt, total_iterations=iterations,
+                               total_elapsed=time.perf_counter() - started)
+            trial = problem.starting_from(lam, horizon)  # (its own settings: as planned afresh)
+        else:
+            trial = problem if attempt == 1 else replace(problem, initial=guess, settings=settings)
         try:
             numbered = None if callback is None else (lambda it, k=attempt: callback(it._replace(attempt=k)))
             result = solve_growing(trial, numbered, on_refine)
@@ -112,5 +182,7 @@ def plan(
             return result
         results.append(result)
         settings = learned(settings, result)
+        if attempt == 1 and result.status in EASIER_AFTER:
+            guesses[0:0] = easier_tasks(problem)
     best = min(results, key=lambda r: r.error_norms[-1] if r.error_norms.size else math.inf)
     return replace(best, attempts=attempt, total_iterations=iterations, total_elapsed=time.perf_counter() - started)
