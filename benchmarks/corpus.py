@@ -60,7 +60,8 @@ try:
     result = uaplan.plan(task.problem)
     out.update(status=result.status.value, success=bool(result.success), iterations=int(result.all_iterations),
                terminal_error=float(result.verification.terminal_error),
-               message="" if result.success else result.message[:300])
+               message="" if result.success else result.message[:300],
+               norms=[float(f"{v:.4g}") for v in result.error_norms], steps=[float(f"{v:.3g}") for v in result.step_sizes])
 except uaplan.UaplanError as e:
     out["message"] = f"{type(e).__name__}: {str(e)[:300]}"
 out["time"] = time.perf_counter() - started
@@ -230,6 +231,28 @@ def guard(args) -> int:
     return 0
 
 
+def pick_guard(path: str, per_robot: int, quick: float) -> dict:
+    """A guard from a run's ``--json`` file (its last tree, the code that lands): per robot of
+    the draw, the first ``per_robot`` tasks by name whose plan took under ``quick`` seconds there,
+    solved or not (an unsolved one that starts to solve is reported as newly solved)."""
+    with open(path, encoding="utf-8") as f:
+        run_data = json.load(f)
+    results = run_data["results"][run_data["trees"][-1]]
+    feats = features(CORPUS)
+    chosen: dict[str, list[str]] = defaultdict(list)
+    for name in sorted(results):
+        robot = feats.get(name, {}).get("robot", "?")
+        if results[name]["time"] < quick and len(chosen[robot]) < per_robot:
+            chosen[robot].append(name)
+    subset = sorted(n for names in chosen.values() for n in names)
+    solved = [n for n in subset if results[n]["success"]]
+    fast = sorted(solved, key=lambda n: results[n]["time"])[:2]
+    return {"how": f"per robot, the first {per_robot} tasks by name planned in under {quick:g} s at the landing "
+                   f"(benchmarks/corpus.py --pick-guard); solved: those that solved then; fast: the two quickest, "
+                   "for the guard's own test",
+            "subset": subset, "solved": solved, "fast": fast}
+
+
 def main(argv=None) -> int:
     parser = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     parser.add_argument("--corpus", default=CORPUS, help="the corpus directory (tasks/, certificates.json)")
@@ -245,7 +268,14 @@ def main(argv=None) -> int:
     parser.add_argument("--write-guard", action="store_true", help="with --guard: rewrite its solved list")
     parser.add_argument("--guard-file", default=GUARD, help="the guard's subset and solved list")
     parser.add_argument("--quiet", "-q", action="store_true")
+    parser.add_argument("--pick-guard", default=None, metavar="RESULTS",
+                        help="write the guard's subset and solved list from a run's --json file")
     args = parser.parse_args(argv)
+    if args.pick_guard:
+        spec = pick_guard(args.pick_guard, per_robot=5, quick=5.0)
+        write_json(args.guard_file, spec)
+        print(f"{args.guard_file}: {len(spec['subset'])} tasks, {len(spec['solved'])} solved")
+        return 0
     if not 1 <= args.workers <= 64 or not 1 <= args.timeout <= 3600:
         parser.error("--workers must be 1 to 64 and --timeout 1 to 3600 s")
     if args.guard:

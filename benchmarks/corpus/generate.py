@@ -1,6 +1,7 @@
 """A corpus of planning tasks that are feasible by construction, drawn from a seed.
 
     python benchmarks/corpus/generate.py [--seed 2026] [--count 320] [--out benchmarks/corpus]
+    python benchmarks/corpus/generate.py --seed 2027 --count 40 --obstacles --append   # + 40 with a ball
 
 Each task is drawn as a user would meet one, and its feasibility is known because a plan for it
 is drawn first:
@@ -24,6 +25,14 @@ Writes ``tasks/NNN-ROBOT-....yaml`` and ``certificates.json`` (lambda* and the f
 corpus report groups failures by: robot, passive joints, basis, bound kinds, goal kind,
 obstacles, difficulty). The draw depends on the seed alone; a second corpus "built the same
 way with other seeds" is ``--seed N --out DIR``.
+
+The corpus in the repository is two draws (``certificates.json``'s ``draws``): tasks 000-319 of
+``--seed 2026 --count 320``, drawn by this script as of commit 557d806, whose obstacle placement
+had two faults (it asked the first guess's motion to reach the goal, and probed with a clearance
+bound uaplan refuses), so that every draw given an obstacle was dropped and none has one; then
+the obstacle tasks ``NNN-...-ball`` of ``--seed 2027 --obstacles --append``, one sphere each,
+drawn with both faults mended.  (Drawn again today, seed 2026 would place obstacles in a quarter
+of the draws on robots with collision geometry and give other tasks.)
 """
 
 from __future__ import annotations
@@ -51,6 +60,10 @@ MARGIN = (0.02, 0.30)
 MAX_EXCURSION = 3.0 * math.pi
 #: Largest joint speed kept [rad/s or m/s].
 MAX_SPEED = 30.0
+#: The share of the draws on a robot with collision geometry that get an obstacle.  (Until the
+#: obstacle tasks were appended, a placement check asked the first guess's motion to reach the
+#: goal, so that no obstacle was ever placed: the first 320 tasks have none.)
+OBSTACLE_SHARE = 0.25
 
 
 @dataclass(frozen=True)
@@ -245,12 +258,15 @@ def _link_samples(draw: Draw, x: np.ndarray, count: int = 40) -> np.ndarray:
     return points
 
 
-def draw_task(rng: np.random.Generator, index: int) -> tuple[dict, dict] | None:
-    """One task mapping and its certificate, or None when the draw is not kept."""
+def draw_task(rng: np.random.Generator, index: int, obstacle_share: float = OBSTACLE_SHARE) -> tuple[dict, dict] | None:
+    """One task mapping and its certificate, or None when the draw is not kept; a robot with
+    collision geometry gets an obstacle with probability ``obstacle_share`` (1: only such
+    robots are drawn, each with one)."""
     import uaplan
 
-    weights = np.array([s.weight for s in ROBOTS])
-    spec = ROBOTS[rng.choice(len(ROBOTS), p=weights / weights.sum())]
+    robots = [s for s in ROBOTS if s.obstacles or obstacle_share < 1.0]
+    weights = np.array([s.weight for s in robots])
+    spec = robots[rng.choice(len(robots), p=weights / weights.sum())]
     draw = Draw(rng, spec, index)
     basis = list(BASES)[rng.integers(len(BASES))]
     size_key, low, high = BASES[basis]
@@ -294,7 +310,7 @@ def draw_task(rng: np.random.Generator, index: int) -> tuple[dict, dict] | None:
     task["goal"] = goal
     bounds, kinds, least = _bounds(draw, ranges, rng)
     obstacles = []
-    if spec.obstacles and rng.random() < 0.25:
+    if spec.obstacles and rng.random() < obstacle_share:
         placed = _place_obstacle(draw, task, bounds, lam, rng)
         if placed is None:
             return None
@@ -333,7 +349,7 @@ def _place_obstacle(draw: Draw, task: dict, bounds: list, lam: np.ndarray, rng) 
     with np.errstate(all="ignore"):
         guess = uaplan.verify(problem, lam0)
         certified = uaplan.verify(problem, lam)
-    if not guess.success:
+    if not np.all(np.isfinite(guess.x)):  # (the guess misses the goal: only its path matters)
         return None
     candidates = _link_samples(draw, guess.x)
     mine = np.array([p for _, p in _link_samples(draw, certified.x, 200)])
@@ -345,7 +361,7 @@ def _place_obstacle(draw: Draw, task: dict, bounds: list, lam: np.ndarray, rng) 
             continue
         obstacle = {"name": "ball", "shape": "sphere", "radius": radius, "position": [float(v) for v in centre]}
         probe = {**task, "obstacles": [obstacle],
-                 "bounds": (bounds or []) + [{"distance": ["all", "ball"], "lower": -1e3}]}
+                 "bounds": (bounds or []) + [{"distance": ["all", "ball"], "lower": -10.0}]}
         try:
             problem = uaplan.task_from_mapping(json.loads(json.dumps(probe)), TASKS).problem
         except uaplan.UaplanError:  # the start or the goal touches the ball
@@ -360,23 +376,46 @@ def _place_obstacle(draw: Draw, task: dict, bounds: list, lam: np.ndarray, rng) 
     return None
 
 
+def _write_certificates(args, draws: list, drawn: int, certificates: dict) -> None:
+    """certificates.json of the draws so far and this one (written to a temporary file, then
+    renamed: a reader never sees half of it)."""
+    this = {"seed": args.seed, "drawn": drawn, "tasks": len(certificates) - sum(d["tasks"] for d in draws),
+            "obstacles": args.obstacles}
+    everything = draws + [this]
+    path = os.path.join(args.out, "certificates.json")
+    with open(path + ".tmp", "w", encoding="utf-8") as out:
+        json.dump({"seed": everything[0]["seed"], "drawn": sum(d["drawn"] for d in everything), "draws": everything,
+                   "tasks": certificates}, out, indent=0)
+        out.write("\n")
+    os.replace(path + ".tmp", path)
+
+
 def main(argv=None) -> int:
     parser = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     parser.add_argument("--seed", type=int, default=2026)
     parser.add_argument("--count", type=int, default=320)
     parser.add_argument("--out", default=HERE)
+    parser.add_argument("--obstacles", action="store_true",
+                        help="draw only robots with collision geometry, each task with an obstacle")
+    parser.add_argument("--append", action="store_true",
+                        help="add --count tasks to the corpus in --out (numbered after its last) instead of a new one")
     args = parser.parse_args(argv)
     warnings.simplefilter("ignore")
     rng = np.random.default_rng(args.seed)
     global TASKS
     tasks_dir = TASKS = os.path.join(os.path.abspath(args.out), "tasks")
     os.makedirs(tasks_dir, exist_ok=True)
-    certificates, drawn = {}, 0
-    while len(certificates) < args.count:
+    certificates, drawn, first, draws = {}, 0, 0, []
+    if args.append:
+        with open(os.path.join(args.out, "certificates.json"), encoding="utf-8") as f:
+            existing = json.load(f)
+        certificates, first = existing["tasks"], len(existing["tasks"])
+        draws = existing.get("draws", [{"seed": existing["seed"], "drawn": existing["drawn"], "tasks": first}])
+    while len(certificates) < first + args.count:
         drawn += 1
         index = len(certificates)
         try:
-            kept = draw_task(rng, index)
+            kept = draw_task(rng, index, 1.0 if args.obstacles else OBSTACLE_SHARE)
         except Exception as e:  # a draw uaplan refuses (e.g. a start outside a limit): not kept
             print(f"draw {drawn}: not kept ({type(e).__name__}: {str(e)[:120]})", file=sys.stderr)
             kept = None
@@ -385,18 +424,18 @@ def main(argv=None) -> int:
         task, certificate = kept
         task = json.loads(json.dumps(task))  # plain types (numpy's strings and floats) for YAML
         f = certificate["features"]
-        name = f"{index:03d}-{f['robot']}-{f['basis']}-{f['goal'].split()[0]}"
+        name = f"{index:03d}-{f['robot']}-{f['basis']}-{f['goal'].split()[0]}" + ("-ball" if f["obstacles"] else "")
         header = (f"# corpus task {name} (seed {args.seed}): feasible by construction, its certificate lambda* in\n"
                   f"# certificates.json. passive {f['passive']}, bounds {f['bounds'] or 'none'}, "
                   f"{f['obstacles']} obstacles, {f['difficulty']} (passive excursion {f['excursion']})\n")
-        with open(os.path.join(tasks_dir, name + ".yaml"), "w", encoding="utf-8") as out:
+        path = os.path.join(tasks_dir, name + ".yaml")
+        with open(path + ".tmp", "w", encoding="utf-8") as out:
             out.write(header + yaml.safe_dump(task, sort_keys=False, default_flow_style=None, width=110))
+        os.replace(path + ".tmp", path)
         certificates[name] = certificate
         print(f"{name}: kept (draw {drawn})", flush=True)
-    with open(os.path.join(args.out, "certificates.json"), "w", encoding="utf-8") as out:
-        json.dump({"seed": args.seed, "drawn": drawn, "tasks": certificates}, out, indent=0)
-        out.write("\n")
-    print(f"{len(certificates)} tasks kept of {drawn} draws")
+        _write_certificates(args, draws, drawn, certificates)  # after each task: a stopped draw keeps them
+    print(f"{args.count} tasks kept of {drawn} draws ({len(certificates)} in the corpus)")
     return 0
 
 
