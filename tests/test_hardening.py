@@ -461,12 +461,14 @@ def test_iteration_numbers_agree_after_the_handover():
     assert len(result.error_norms) == result.iterations + 2  # lambda0 and the handover's start
 
 
-def test_a_bound_with_a_negligible_penalty_does_not_constrain_the_step():
+def test_a_bound_with_a_negligible_penalty_judges_a_step_on_its_rows_but_refuses_an_escape_across_it():
     """The three-link arm (two passive joints) reaching the example's goal point with every joint at
     rest: at lambda0 a velocity bound of 9 rad/s has a penalty of about 1e-236, so the penalty row
-    is left out of J; the first trial step then crosses the bound.  It must be judged on the rows
-    the step came from, as without the bound (before, it was refused and the first step differed,
-    whatever the regularization)."""
+    is left out of J.  Without the bound the first step is an uphill escape (its end-point error
+    rises) that crosses the bound far; with it, that escape is refused (step_search.PENALTY_JUMP,
+    issue #33), whatever the regularization, and the step taken stays near the bound."""
+    from uaplan.step_search import PENALTY_JUMP
+
     example = uaplan.load_task(os.path.join(EXAMPLES, "rrr_two_passive.yaml")).problem
     target = uaplan.FrameGoal(example.robot, "link3", [0, 0, 0], point=[0.3, 0, 0]).point_position(example.goal)
 
@@ -481,15 +483,19 @@ def test_a_bound_with_a_negligible_penalty_does_not_constrain_the_step():
         if bounds:
             data["bounds"] = bounds
         reports = []
-        result = uaplan.plan(uaplan.task_from_mapping(data).problem, callback=reports.append)
-        return [(r.step, round(r.end_point_error, 12)) for r in reports], result
+        problem = uaplan.task_from_mapping(data).problem
+        uaplan.plan(problem, callback=reports.append)
+        return [(r.step, round(r.end_point_error, 12), r.penalty) for r in reports], problem
 
     free, _ = first_steps(None)
+    assert free[1][0] > 0 and free[1][1] > free[0][1]  # the unbounded first step is an uphill escape
     velocity = [{"joint": "all", "quantity": "velocity", "lower": -9, "upper": 9}]
     for regularization in (1e-12, 1e-6, 1.0):
-        bounded, result = first_steps(velocity, regularization)
-        assert bounded[:2] == free[:2], (regularization, free, bounded)
-    assert result.penalty > 0  # the step taken did cross the bound: the next iteration's row acts on it
+        bounded, problem = first_steps(velocity, regularization)
+        goal = problem.settings.penalty_target * problem.settings.tolerance
+        assert bounded[0][:2] == free[0][:2]  # the same lambda0
+        assert bounded[1][:2] != free[1][:2]  # the escape across the bound refused ...
+        assert bounded[1][2] <= PENALTY_JUMP * max(goal, bounded[0][2])  # ... the step taken stays near it
 
 
 # ------------------------------------------------------------------------------------------------

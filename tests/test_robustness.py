@@ -47,10 +47,14 @@ def test_a_pinned_grid_too_coarse_for_a_stiff_model_names_both_causes(tmp_path, 
     assert "a stiff model needs more solver.steps" in capsys.readouterr().out
 
 
-def test_single_shooting_stops_when_it_stops_making_progress():
+def test_single_shooting_stops_when_it_stops_making_progress(monkeypatch):
     """A two-link arm's swing to a state it cannot find from lambda0 (corpus task 018): it ran
     to max_iterations (1000) before; now single shooting stops once SINGLE_PATIENCE iterations
-    pass without lowering its best error by PROGRESS, and the summary says what holds it."""
+    pass without lowering its best error by PROGRESS, and the summary says what holds it.  (The
+    easier tasks tried after a stall, which plan this one, are left out here.)"""
+    import uaplan.restarts
+
+    monkeypatch.setattr(uaplan.restarts, "EASIER_AFTER", ())
     problem = uaplan.load_task(os.path.join(CORPUS, "018-rr-fourier-state.yaml")).problem
     result = uaplan.plan(problem)
     assert result.status is uaplan.Status.STALLED
