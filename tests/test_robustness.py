@@ -83,3 +83,23 @@ def test_a_run_is_held_by_the_penalty_only_where_every_bound_holds():
     target = problem.settings.penalty_target * problem.settings.tolerance
     assert held_by_the_penalty(early, problem) == (v.bounds_held and early.penalty > target)
     assert not held_by_the_penalty(uaplan.plan(problem), problem)  # converged: nothing to sharpen
+
+
+def test_a_stiff_model_is_not_refused_by_the_lifted_gram_check():
+    """Corpus task 025 (an xArm7, B-splines, a state goal): on the automatic 40 steps over 4
+    segments the lifted map's segments are finite while lambda0's whole motion is not, and the
+    condensed Jacobian's Gram rank (1 of 14) refused the task as uncontrollable. Single shooting
+    refines the grid until the motion is finite, and there the Gram matrix has full rank: the
+    task plans and verifies. A pinned grid keeps the refusal (the task's own discretization)."""
+    import pytest
+
+    from uaplan.errors import ControllabilityError
+
+    problem = uaplan.load_task(os.path.join(CORPUS, "025-xarm7-bspline-state.yaml")).problem
+    coarse = problem.end_point_map()(np.asarray(problem.initial, float), jacobian=True)
+    assert problem.settings.automatic and problem.settings.segments > 1 and not coarse.finite
+    result = uaplan.plan(problem)
+    assert result.success and result.problem.settings.steps > problem.settings.steps
+    with pytest.raises(ControllabilityError):
+        uaplan.plan(problem.with_settings(steps=problem.settings.steps, segments=problem.settings.segments,
+                                          integrator=problem.settings.integrator))

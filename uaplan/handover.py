@@ -14,6 +14,7 @@ from __future__ import annotations
 import numpy as np
 
 from .controllability import check_gram_rank
+from .errors import ControllabilityError
 from .result import Status
 
 #: The multiple-shooting iteration hands over to single shooting from lambda0 after this many
@@ -48,7 +49,18 @@ def lifted_phase(planner, lam: np.ndarray, history):
     first = lifted(z, jacobian=True)
     if not first.finite:
         return None
-    check_gram_rank(problem, lifted.condensed_jacobian(first), first.final_state)
+    try:
+        check_gram_rank(problem, lifted.condensed_jacobian(first), first.final_state)
+    except ControllabilityError:
+        if not planner.settings.automatic:
+            raise
+        # on the automatic grid the lifted map's segments can be finite where lambda0's whole
+        # motion is not (a stiff model on 40 steps: an xArm7 with damped joints), and its
+        # condensed Jacobian then says nothing; single shooting refines the grid until lambda0's
+        # motion is finite and checks the Gram rank there (a task the coupling cannot move is
+        # refused by that check just the same)
+        return None
+
     status, z, _ = planner.iterate(lifted, z, first, history, planner.settings.max_iterations,
                                    patience=LIFTED_PATIENCE, crawl=(CRAWL_WINDOW, CRAWL_STEP))
     if status is Status.STOPPED:
