@@ -60,6 +60,22 @@ def solve_refining(problem: Problem, callback: Callable[[Iteration], object] | N
     result = ImbalancedJacobianPlanner(problem, callback).solve()
     norms, steps, costs, elapsed, done = [result.error_norms], [result.step_sizes], [result.costs], result.elapsed, 0
     sharpened = 0
+
+    def go_on(problem: Problem, refinement: int) -> PlanResult:
+        """The run continued on ``problem`` (from where the last stopped), its reports numbered
+        after the steps so far and stamped with ``refinement``, its history appended."""
+        nonlocal elapsed
+        offset = sum(int(np.count_nonzero(s)) for s in steps)  # reports count steps taken
+        numbered: Callable[[Iteration], object] | None = None if callback is None else (
+            lambda it: callback(it._replace(iteration=it.iteration + offset, refinement=refinement,
+                                            restart=it.restart or it.step == 0)))
+        result = ImbalancedJacobianPlanner(problem, numbered).solve()
+        norms.append(result.error_norms)
+        steps.append(result.step_sizes)
+        costs.append(result.costs)
+        elapsed += result.elapsed
+        return result
+
     while held_by_the_penalty(result, problem) and sharpened < SHARPENINGS and problem.beta < limits.BETA:
         # on the grid the run refined to, by single shooting from where it stopped
         settings = (result.problem or problem).settings
@@ -69,14 +85,7 @@ def solve_refining(problem: Problem, callback: Callable[[Iteration], object] | N
             changes.update(segments=1, automatic=True)
         problem = replace(problem, settings=settings.replace(**changes)).starting_from(result.lam, result.horizon)
         sharpened += 1
-        offset = sum(int(np.count_nonzero(s)) for s in steps)
-        numbered: Callable[[Iteration], object] | None = None if callback is None else (
-            lambda it, k=offset: callback(it._replace(iteration=it.iteration + k, restart=it.restart or it.step == 0)))
-        result = ImbalancedJacobianPlanner(problem, numbered).solve()
-        norms.append(result.error_norms)
-        steps.append(result.step_sizes)
-        costs.append(result.costs)
-        elapsed += result.elapsed
+        result = go_on(problem, refinement=0)  # (the planner's own records say 0 too)
     previous = math.inf
     while result.status is Status.UNVERIFIED and done < problem.settings.refinements:
         settings = problem.settings
@@ -100,15 +109,7 @@ def solve_refining(problem: Problem, callback: Callable[[Iteration], object] | N
         problem = finer
         if on_refine is not None:
             on_refine(problem.settings.steps, result)
-        offset = sum(int(np.count_nonzero(s)) for s in steps)  # reports count steps taken
-        numbered = None if callback is None else (
-            lambda it, k=offset, r=done: callback(it._replace(iteration=it.iteration + k, refinement=r,
-                                                              restart=it.restart or it.step == 0)))
-        result = ImbalancedJacobianPlanner(problem, numbered).solve()
-        norms.append(result.error_norms)
-        steps.append(result.step_sizes)
-        costs.append(result.costs)
-        elapsed += result.elapsed
+        result = go_on(problem, refinement=done)
     if not done and not sharpened:
         return result
     history: dict[str, Any] = {name: np.concatenate(parts)

@@ -333,8 +333,9 @@ class PlanResult:
                          f"{self.optimality:.2e}{start}")
         if not v.success:
             lines.append(f"re-simulation: {v.message}")
-        if self.diagnosis is not None:
-            lines.append(f"diagnosis: {self.diagnosis}")
+        diagnosis = self.diagnosis
+        if diagnosis is not None:
+            lines.append(f"diagnosis: {diagnosis}")
         note = getattr(self.problem, "beta_note", None)
         if note is not None:
             lines.append(f"note: {note}")
